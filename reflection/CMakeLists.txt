@@ -1,0 +1,2 @@
+add_subdirectory(solver)     # the reflector and the per-vertex solver (CPU twin and compute pass)
+add_subdirectory(reference)  # the Embree CPU ray tracer

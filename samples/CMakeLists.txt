@@ -1,0 +1,1 @@
+add_subdirectory(specular)   # the command-line tool build/bin/specular

@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+# Vulkan tests run on lavapipe unless SPECULAR_TEST_ICD names another driver
+# manifest (an empty value lets the loader choose), so CI is reproducible.
+set(SPECULAR_TEST_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE STRING
+    "Vulkan ICD manifest the tests run on (empty: the loader's choice)")
+
+# specular_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary whose
+# tests ctest lists one by one. Test data written on failure goes to
+# ${CMAKE_BINARY_DIR}/test-output/<name>/.
+function(specular_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main specular_base)
+  set(env "SPECULAR_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/${name}"
+          "SPECULAR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(SPECULAR_TEST_ICD)
+    list(APPEND env "VK_ICD_FILENAMES=${SPECULAR_TEST_ICD}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${env}" TIMEOUT 600)
+endfunction()
+
+add_subdirectory(scene)
+add_subdirectory(image)
+add_subdirectory(gpu)
+add_subdirectory(render)
+add_subdirectory(reflection)
+add_subdirectory(samples)
