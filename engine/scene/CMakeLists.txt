@@ -1,1 +1,4 @@
-# filled in by the engine/scene work
+add_library(specular_scene
+  camera.cpp
+)
+target_link_libraries(specular_scene PUBLIC specular_base glm::glm)
