@@ -1,2 +1,3 @@
+add_subdirectory(shape)      # exact reflector surfaces (Vulkan-free)
 add_subdirectory(solver)     # the reflector and the per-vertex solver (CPU twin and compute pass)
 add_subdirectory(reference)  # the Embree CPU ray tracer

@@ -1,0 +1,4 @@
+add_library(specular_reflector_shape
+  reflector_surface.cpp
+)
+target_link_libraries(specular_reflector_shape PUBLIC specular_scene)
