@@ -1,1 +1,9 @@
-# filled in by the tests/image work
+
+specular_add_test(specular_image_tests
+  SOURCES
+    atomic_file_test.cpp
+    compare_test.cpp
+    exr_io_test.cpp
+    png_io_test.cpp
+    tonemap_test.cpp
+  LIBS specular_image OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
