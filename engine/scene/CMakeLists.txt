@@ -1,4 +1,19 @@
 add_library(specular_scene
   camera.cpp
+  mesh_tools.cpp
+  procedural.cpp
+  procedural_teapot.cpp
+  builtin_scene.cpp
+  scene_stats.cpp
+  gltf_loader.cpp
+  gltf/accessor.cpp  # gltf/: the loader's internals, namespace spec::scene::gltf
+  gltf/convert.cpp
+  gltf/file.cpp
+  gltf/primitive.cpp
+  gltf_writer.cpp
 )
-target_link_libraries(specular_scene PUBLIC specular_base glm::glm)
+# CPU scene data, procedural meshes and glTF I/O; no Vulkan. tinygltf and
+# nlohmann_json stay private: no public header includes them.
+target_link_libraries(specular_scene
+  PUBLIC specular_base glm::glm
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

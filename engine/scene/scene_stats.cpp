@@ -1,0 +1,39 @@
+#include "engine/scene/scene_stats.h"
+
+#include <limits>
+
+namespace spec::scene {
+
+void instanceBounds(const Scene& scene, uint32_t instance, glm::vec3& lo, glm::vec3& hi) {
+  lo = glm::vec3(std::numeric_limits<float>::infinity());
+  hi = -lo;
+  const Instance& inst = scene.instances.at(instance);
+  for (const Vertex& v : scene.meshes.at(inst.mesh).vertices) {
+    const glm::vec3 p(inst.transform * glm::vec4(v.position, 1.0f));
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+}
+
+SceneStats computeStats(const Scene& scene) {
+  SceneStats stats;
+  stats.meshes = scene.meshes.size();
+  stats.instances = scene.instances.size();
+  stats.lights = scene.lights.size();
+  stats.cameras = scene.cameras.size();
+  stats.boundsMin = glm::vec3(std::numeric_limits<float>::infinity());
+  stats.boundsMax = -stats.boundsMin;
+  for (uint32_t i = 0; i < scene.instances.size(); ++i) {
+    const Mesh& mesh = scene.meshes.at(scene.instances[i].mesh);
+    stats.vertices += mesh.vertices.size();
+    stats.triangles += mesh.indices.size() / 3;
+    if (scene.instances[i].reflector) ++stats.reflectors;
+    glm::vec3 lo, hi;
+    instanceBounds(scene, i, lo, hi);
+    stats.boundsMin = glm::min(stats.boundsMin, lo);
+    stats.boundsMax = glm::max(stats.boundsMax, hi);
+  }
+  return stats;
+}
+
+}  // namespace spec::scene
