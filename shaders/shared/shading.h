@@ -84,6 +84,23 @@ SPEC_FN vec3 brdfCosine(vec3 n, vec3 l, vec3 v, vec3 baseColor, float metallic, 
   return (diffuse + fresnel * (distribution * visibility)) * nl;
 }
 
+// The reflectance of a reflector's mirror reflection, one formula for the
+// real-time reflection passes and the Embree reference: Schlick's Fresnel with
+// F0 = mix(0.04, base, metallic) at cosTheta = dot(n, v), n the reflector's
+// exact surface normal and v the unit vector towards the viewer. A reflector's
+// pixel is
+//   emissive + sum over lights of shadeLight(..., roughness)  (its own direct
+//                                           shading at its roughness: highlights)
+//   + mirrorReflectance(base, metallic, dot(n, v)) * L(p, reflect(-v, n))
+// where L is the radiance the reflected ray sees, shaded like any surface
+// (background 0). After the last bounce (one in the real-time method) a
+// reflector seen in a reflection gets its own direct shading only.
+SPEC_FN vec3 mirrorReflectance(vec3 baseColor, float metallic, float cosTheta) {
+  vec3 f0 = mix(vec3(0.04f), baseColor, metallic);
+  float fresnelWeight = pow(1.0f - clamp(cosTheta, 0.0f, 1.0f), 5.0f);
+  return f0 + (vec3(1.0f) - f0) * fresnelWeight;
+}
+
 // Outgoing radiance towards v from one light, without shadowing.
 SPEC_FN vec3 shadeLight(LightData light, vec3 position, vec3 n, vec3 v, vec3 baseColor, float metallic,
                         float roughness) {
