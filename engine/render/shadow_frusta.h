@@ -1,0 +1,42 @@
+#pragma once
+// Where each light's shadow map looks: one view-projection per layer of the
+// shadow-map array, fitted to the scene's world bounds. CPU only.
+// - Directional: one orthographic layer whose box holds the whole scene.
+// - Spot with outer cone <= kWideSpotRadians: one perspective layer over the
+//   cone (widened by the PCF footprint).
+// - Point, and wider spots: six 90-degree perspective layers, the faces of a
+//   cube around the light (+X,-X,+Y,-Y,+Z,-Z), each widened by the PCF
+//   footprint so taps near a face edge stay on that face.
+// Shadow matrices map to Vulkan clip space with depth 0..1 and need no Y flip:
+// the shader turns NDC xy into texture coordinates with ndc * 0.5 + 0.5, the
+// same mapping the rasterizer used when it drew the layer.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shared/render_types.h"
+#include "shared/shading.h"
+
+namespace spec::render {
+
+inline constexpr float kWideSpotRadians = 1.0471976f;  // 60 degrees
+
+struct ShadowSettings {
+  uint32_t resolution = 1024;     // texels per side of every layer
+  uint32_t filterRadius = 1;      // 2r x 2r bilinear compare taps; 1: 3x3 texels, 4 taps
+  float depthBiasConstant = 2.0f;  // Vulkan depthBiasConstantFactor
+  float depthBiasSlope = 1.5f;     // depthBiasSlopeFactor
+  float normalOffsetTexels = 1.0f;
+};
+
+struct ShadowPlan {
+  std::vector<gpu_shared::LightShadow> lights;  // one per light
+  std::vector<glm::mat4> layers;                // world to shadow clip space, per layer
+};
+
+// Throws spec::Error for a zero resolution or a filter radius over 4.
+ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::vec3 boundsMin,
+                       glm::vec3 boundsMax, const ShadowSettings& settings);
+
+}  // namespace spec::render
