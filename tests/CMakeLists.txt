@@ -17,7 +17,11 @@ function(specular_add_test name)
   if(SPECULAR_TEST_ICD)
     list(APPEND env "VK_ICD_FILENAMES=${SPECULAR_TEST_ICD}")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "${env}" TIMEOUT 600)
+  # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT to its
+  # first entry, so the environment is set by running each test (and its
+  # discovery) through `cmake -E env` instead.
+  set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;${env}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
 endfunction()
 add_subdirectory(support)
 
@@ -28,3 +32,4 @@ add_subdirectory(render)
 add_subdirectory(reflection)
 add_subdirectory(samples)
 add_subdirectory(reference)
+add_subdirectory(passes)
