@@ -1,0 +1,102 @@
+#pragma once
+// The host-facing API: render a scene by one reflection method and get the
+// picture, where the reflectors are, what each pass cost, and (exact method)
+// the solver's per-vertex answers.
+//
+//   ReflectionRenderer r = createReflectionRenderer(ctx, pool, scene, options);
+//   ReflectionFrame frame = renderReflectionFrame(ctx, pool, r, camera);  // many times
+//   destroyReflectionRenderer(ctx.device, r);
+//
+// Each frame is one command buffer: shadow, forward, then the method's hook
+// (exact_reflections.h or envmap_reflections.h), then readback.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/timestamps.h"
+#include "engine/image/image.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/scene.h"
+#include "reflection/envmap/envmap_reflections.h"
+#include "reflection/envmap/reflector_setup.h"
+#include "reflection/passes/exact_reflections.h"
+#include "reflection/solver/solver_options.h"
+
+namespace spec::gpu {
+struct Context;
+}
+
+namespace spec::reflection {
+
+enum class ReflectionMethod { Exact, EnvMap, None };
+
+// "exact", "envmap", "none"; parseReflectionMethod throws
+// spec::Error("--method: ...") for any other name.
+const char* reflectionMethodName(ReflectionMethod method);
+ReflectionMethod parseReflectionMethod(const std::string& name);
+
+struct ReflectionRenderOptions {
+  uint32_t width = 512;
+  uint32_t height = 512;
+  ReflectionMethod method = ReflectionMethod::Exact;
+  SolverOptions solver;             // Exact
+  EnvMapOptions envMap;             // EnvMap
+  render::RendererOptions renderer;  // the main view's shadows
+  std::vector<ReflectorSetup> reflectors;  // empty: defaultReflectorSetups(scene, meshCubeFaceSize)
+  uint32_t meshCubeFaceSize = 256;
+  // Exact: copy the solver's results back every frame (ReflectionFrame::solves);
+  // off for timing, where the copy would be counted.
+  bool keepSolverResults = true;
+};
+
+struct ReflectorSolve {
+  uint32_t instance = 0;  // the reflector
+  bool onScreen = false;
+  std::vector<gpu_shared::SolverResult> results;  // per world vertex (empty off screen)
+};
+
+struct ReflectionFrame {
+  image::ImageRGBA image;             // linear radiance, row 0 at the top
+  image::Mask reflectorMask;          // 1 where a reflector is the visible surface
+  std::vector<uint32_t> instanceIds;  // instance index + 1 per pixel, 0: background
+  std::vector<gpu::PassTime> passTimes;  // renderer's passes, then the method's own
+  double cpuMilliseconds = 0.0;       // CPU work before recording (the CPU solve)
+  double wallMilliseconds = 0.0;      // prepare + record + submit + wait + readback
+  std::vector<ReflectorSolve> solves;  // Exact only
+};
+
+// The GPU scene and renderer live on the heap: the renderer and the passes keep
+// pointers to them, which must survive moving a ReflectionRenderer.
+struct ReflectionRenderer {
+  const scene::Scene* scene = nullptr;
+  ReflectionMethod method = ReflectionMethod::None;
+  std::unique_ptr<render::GpuScene> gpuScene;
+  std::unique_ptr<render::Renderer> renderer;
+  ExactReflections exact;    // when method is Exact
+  EnvMapReflections envMap;  // when method is EnvMap
+};
+
+// Uploads `scene` (which must outlive the result) and builds the method's
+// passes. Throws spec::Error for bad sizes, options or scene data.
+ReflectionRenderer createReflectionRenderer(const gpu::Context& ctx, VkCommandPool pool,
+                                            const scene::Scene& scene,
+                                            const ReflectionRenderOptions& options);
+void destroyReflectionRenderer(VkDevice device, ReflectionRenderer& renderer);
+
+ReflectionFrame renderReflectionFrame(const gpu::Context& ctx, VkCommandPool pool,
+                                      ReflectionRenderer& renderer, const scene::Camera& camera);
+
+// One-shot: create, render one frame, destroy.
+ReflectionFrame renderWithReflections(const gpu::Context& ctx, VkCommandPool pool,
+                                      const scene::Scene& scene, const scene::Camera& camera,
+                                      const ReflectionRenderOptions& options);
+
+// The reflector pixels of an instance-id image (any reflector of `scene`).
+image::Mask reflectorMask(const scene::Scene& scene, const std::vector<uint32_t>& instanceIds,
+                          uint32_t width, uint32_t height);
+
+}  // namespace spec::reflection

@@ -1,0 +1,110 @@
+// The CPU parts of the reflection passes: world-vertex numbering, the on-screen
+// test, method names, the iteration image and the cube-face cameras.
+#include <gtest/gtest.h>
+
+#include "engine/base/error.h"
+#include "engine/scene/camera.h"
+#include "engine/scene/procedural.h"
+#include "reflection/envmap/cube_capture.h"
+#include "reflection/envmap/reflector_setup.h"
+#include "reflection/passes/iteration_image.h"
+#include "reflection/passes/reflection_frame.h"
+#include "reflection/passes/world_vertices.h"
+#include "reflection/solver/reflector_cube_map.h"
+
+namespace spec::passes_test {
+namespace {
+
+using namespace spec::reflection;
+
+scene::Scene twoBoxes() {
+  scene::Scene s;
+  s.meshes.push_back(scene::makeBox(glm::vec3(0.5f)));
+  s.materials.emplace_back();
+  for (float x : {0.0f, 3.0f}) {
+    scene::Instance instance;
+    instance.transform[3] = glm::vec4(x, 0.0f, 0.0f, 1.0f);
+    s.instances.push_back(instance);
+  }
+  return s;
+}
+
+TEST(WorldVertices, InstancesOfOneMeshGetTheirOwnRanges) {
+  const scene::Scene s = twoBoxes();
+  const WorldVertexLayout layout = worldVertexLayout(s);
+  ASSERT_EQ(layout.instanceBase.size(), 2u);
+  EXPECT_EQ(layout.instanceBase[0], 0u);
+  EXPECT_EQ(layout.instanceBase[1], 24u);
+  EXPECT_EQ(layout.count, 48u);
+  const std::vector<glm::vec4> positions = worldPositions(s, layout);
+  ASSERT_EQ(positions.size(), 48u);
+  EXPECT_FLOAT_EQ(positions[24].x, s.meshes[0].vertices[0].position.x + 3.0f);
+  EXPECT_FLOAT_EQ(positions[24].w, 1.0f);
+}
+
+TEST(WorldVertices, BadMeshIndexIsOneLine) {
+  scene::Scene s = twoBoxes();
+  s.instances[1].mesh = 5;
+  try {
+    worldVertexLayout(s);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "instance 1 '': mesh 5 out of range (1 meshes)");
+  }
+}
+
+TEST(BoundsOnScreen, FrustumTest) {
+  scene::Camera camera;  // at (0, 0, 5) looking at the origin
+  const glm::mat4 vp = scene::projectionMatrix(camera, 1.0f) * scene::viewMatrix(camera);
+  EXPECT_TRUE(boundsOnScreen(vp, glm::vec3(-0.5f), glm::vec3(0.5f)));
+  EXPECT_FALSE(boundsOnScreen(vp, {-0.5f, -0.5f, 9.0f}, {0.5f, 0.5f, 10.0f}));  // behind
+  EXPECT_FALSE(boundsOnScreen(vp, {99.0f, -0.5f, -0.5f}, {100.0f, 0.5f, 0.5f}));  // far right
+  EXPECT_FALSE(boundsOnScreen(vp, {-0.5f, -0.5f, -400.0f}, {0.5f, 0.5f, -300.0f}));  // past far
+  EXPECT_TRUE(boundsOnScreen(vp, glm::vec3(-50.0f), glm::vec3(50.0f)));  // around the eye
+}
+
+TEST(ReflectionMethodNames, RoundTripAndOneLineError) {
+  for (ReflectionMethod m : {ReflectionMethod::Exact, ReflectionMethod::EnvMap, ReflectionMethod::None})
+    EXPECT_EQ(parseReflectionMethod(reflectionMethodName(m)), m);
+  try {
+    parseReflectionMethod("raytrace");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--method: 'raytrace' is not one of exact, envmap, none");
+  }
+}
+
+TEST(IterationImage, SplatsConvergedVerticesOnly) {
+  scene::Camera camera;
+  const glm::vec3 seen(0.0f);  // projects to the image centre
+  gpu_shared::SolverResult converged{glm::vec4(seen, 1.0f), 3, SPEC_SOLVER_CONVERGED, 0, 0};
+  gpu_shared::SolverResult failed{glm::vec4(0.5f, 0.5f, 0.0f, 1.0f), 24, SPEC_SOLVER_MAX_ITERATIONS, 0, 0};
+  const gpu_shared::SolverResult results[] = {converged, failed};
+  const image::ImageRGBA out = iterationImage(camera, 33, 33, results, 24);
+  glm::vec2 pixel, other;
+  ASSERT_TRUE(scene::projectToPixel(camera, 33, 33, seen, pixel));
+  ASSERT_TRUE(scene::projectToPixel(camera, 33, 33, glm::vec3(failed.pointLength), other));
+  EXPECT_EQ(glm::vec3(out.at(uint32_t(pixel.x), uint32_t(pixel.y))), iterationColor(3, 24));
+  EXPECT_EQ(glm::vec3(out.at(uint32_t(other.x), uint32_t(other.y))), glm::vec3(0.0f));
+  EXPECT_NE(iterationColor(1, 24), iterationColor(24, 24));
+  EXPECT_THROW(iterationImage(camera, 33, 33, results, 24, image::ImageRGBA(8, 8)), Error);
+  EXPECT_THROW(iterationImage(camera, 33, 33, results, 0), Error);
+}
+
+// A face camera must see direction (s, t) of its face at image column s and,
+// after the copy's row flip, row t: its right is the direction of increasing s.
+TEST(CubeFaceCameras, RightIsIncreasingS) {
+  const std::array<scene::Camera, 6> cameras = cubeFaceCameras(glm::vec3(1.0f, 2.0f, 3.0f), 0.1f, 10.0f);
+  for (uint32_t f = 0; f < 6; ++f) {
+    const glm::vec3 middle = cubeFaceDirection(f, 0.5f, 0.5f);
+    const glm::vec3 increasingS = glm::normalize(cubeFaceDirection(f, 1.0f, 0.5f) - middle);
+    const glm::vec3 forward = glm::normalize(cameras[f].target - cameras[f].eye);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, cameras[f].up));
+    EXPECT_NEAR(glm::dot(forward, glm::normalize(middle)), 1.0f, 1e-6f) << "face " << f;
+    EXPECT_NEAR(glm::dot(right, increasingS), 1.0f, 1e-6f) << "face " << f;
+    EXPECT_FLOAT_EQ(cameras[f].yfovDegrees, 90.0f);
+  }
+}
+
+}  // namespace
+}  // namespace spec::passes_test
