@@ -6,6 +6,22 @@ target_link_libraries(specular_shader_shared INTERFACE glm::glm)
 
 # Every shader of the project, one per line; embedded via <name_stage.spv.h>.
 specular_add_shaders(specular_shaders
+  solver_analytic.comp
+  solver_cube_map.comp
   fill_buffer.comp
+  gpu_test_position.vert
+  gpu_test_color.frag
+  shadow_depth.vert
+  forward_lit.vert
+  forward_lit.frag
+  reflection_compact.comp
+  reflection_backface.vert
+  reflection_fullscreen.vert
+  reflection_mask.frag
+  reflected_scene.vert
+  reflected_scene.frag
+  reflector_surface.vert
+  reflection_composite.frag
+  envmap_reflection.frag
 )
 target_link_libraries(specular_shaders INTERFACE specular_shader_shared)

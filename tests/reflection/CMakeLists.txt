@@ -1,1 +1,2 @@
 # filled in by the tests/reflection work
+add_subdirectory(solver)     # specular_solver_tests

@@ -1,0 +1,78 @@
+#pragma once
+// The solver as a compute pass: one invocation per scene vertex, reading a
+// storage buffer of world positions (vec4, xyz) and writing one SolverResult
+// per vertex, recorded into a command buffer the caller owns, so a frame runs
+// it with no CPU round trip. Two pipelines: closed-form reflectors (no
+// texture) and the cube map of r and grad r, each specialized per kind.
+//
+// Synchronization is the caller's: before recordSolve, the writes to the
+// vertex buffer (and the cube map upload) must be visible to COMPUTE_SHADER
+// reads; afterwards, make the results' SHADER_STORAGE_WRITE visible to their
+// consumer (solveResultsBarrier does it for a vertex-shader or transfer read).
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "engine/gpu/image.h"
+#include "shared/solver_types.h"
+
+namespace spec::gpu {
+struct Context;
+}
+
+namespace spec::reflection {
+
+struct ReflectorCubeMap;
+
+// One pipeline per (solver, reflector evaluation, mirror side): the kinds are
+// specialization constants, so each variant carries only its own code.
+struct SolverPass {
+  VkDescriptorSetLayout analyticSetLayout = VK_NULL_HANDLE;  // bindings 0, 1
+  VkDescriptorSetLayout cubeMapSetLayout = VK_NULL_HANDLE;   // bindings 0, 1, 2
+  VkPipelineLayout analyticLayout = VK_NULL_HANDLE;
+  VkPipelineLayout cubeMapLayout = VK_NULL_HANDLE;
+  // [solver SPEC_SOLVER_*][reflector SPEC_REFLECTOR_*][side SPEC_MIRROR_*]
+  VkPipeline pipelines[2][3][2] = {};
+  uint32_t maxGroupsPerDispatch = 0;
+};
+
+SolverPass createSolverPass(const gpu::Context& ctx);
+void destroySolverPass(VkDevice device, SolverPass& pass);
+
+// The reflector's cube map on the GPU: RGBA32F, linear filtering, clamped.
+struct GpuReflectorCubeMap {
+  gpu::Image image;
+  VkSampler sampler = VK_NULL_HANDLE;
+};
+
+// Uploads and leaves the image in SHADER_READ_ONLY_OPTIMAL, visible to later commands.
+GpuReflectorCubeMap uploadReflectorCubeMap(const gpu::Context& ctx, VkCommandPool pool,
+                                           const ReflectorCubeMap& cube);
+void destroyReflectorCubeMap(VkDevice device, GpuReflectorCubeMap& cube);
+
+// The buffers (and cube map, for SPEC_REFLECTOR_CUBE_MAP) one solve reads and writes.
+struct SolverBindings {
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  bool cubeMap = false;
+};
+
+// A descriptor pool for `maxBindings` calls of bindSolverBuffers; the caller
+// destroys it (which frees the sets) with vkDestroyDescriptorPool.
+VkDescriptorPool createSolverDescriptorPool(VkDevice device, uint32_t maxBindings);
+
+// Allocates a set from `pool`. `vertices` holds vec4 positions, `results` one
+// SolverResult (32 bytes) per vertex. Throws spec::Error when the pool is exhausted.
+SolverBindings bindSolverBuffers(VkDevice device, const SolverPass& pass, VkDescriptorPool pool,
+                                 VkBuffer vertices, VkBuffer results, const GpuReflectorCubeMap* cube = nullptr);
+
+// Records the dispatches for params.counts.x vertices (split when a dispatch
+// would exceed the device's group-count limit). Throws spec::Error when the
+// bindings do not match the reflector kind of `params`.
+void recordSolve(VkCommandBuffer cmd, const SolverPass& pass, const SolverBindings& bindings,
+                 const gpu_shared::SolverParams& params);
+
+// Makes the solve's result writes visible to `dstStage` / `dstAccess`.
+void solveResultsBarrier(VkCommandBuffer cmd, VkBuffer results, VkPipelineStageFlags2 dstStage,
+                         VkAccessFlags2 dstAccess);
+
+}  // namespace spec::reflection

@@ -1,0 +1,110 @@
+#ifndef SPECULAR_SHARED_SOLVER_H
+#define SPECULAR_SHARED_SOLVER_H
+// The per-vertex reflection solver, written once for the compute shader and
+// the C++ twin: input checks, the chosen iteration (solver_robust.h or
+// solver_rh06.h) and the classification of its answer. See solver_surface.h
+// for what the includer must define. No NaN leaves solveVertex.
+#include "shared/solver_rh06.h"
+
+SPEC_SHARED_BEGIN
+
+// |V - P| below this fraction of r: V touches the reflector and is its own reflection.
+#define SPEC_SOLVER_TOUCHING 1.0e-6f
+// Beyond this coordinate magnitude squared lengths overflow float.
+#define SPEC_SOLVER_MAX_COORDINATE 1.0e18f
+// Concave mirror: an extremum whose Hessian eigenvalues differ in sign, or whose
+// smaller one is below this fraction of the larger, is a saddle or near a
+// caustic: several reflections or one that moves wildly (paper, section 4.4).
+#define SPEC_SOLVER_UNSTABLE_RATIO 0.02f
+
+SPEC_FN SolverResult makeResult(vec3 point, float pathLength, uint iterations, uint status) {
+  SolverResult result;
+  result.pointLength = vec4(point, pathLength);
+  result.iterations = iterations;
+  result.status = status;
+  result.reserved0 = 0u;
+  result.reserved1 = 0u;
+  return result;
+}
+
+// True when a point at `distance` from O, where the surface is at `radius`
+// along the same ray, lies strictly on the reflecting side.
+SPEC_FN bool onReflectingSide(SolverParams p, float distance, float radius) {
+  return p.kinds.z == SPEC_MIRROR_INSIDE ? distance < radius : distance > radius;
+}
+
+// A visible reflection lies where E sees the surface: on a sphere, the cap
+// dot(d, towardsEye) > r / |EO|. Beyond that horizon the path length is not
+// convex and Newton creeps back only linearly, so a start beyond it is pulled
+// back along its arc to just inside (approximately, on other shapes).
+SPEC_FN vec3 withinHorizon(vec3 start, vec3 towardsEye, float horizonCosine) {
+  float inside = min(horizonCosine + 0.02f * (1.0f - horizonCosine), 1.0f);
+  if (dot(start, towardsEye) >= inside) return start;
+  vec3 across = safeNormalize(start - dot(start, towardsEye) * towardsEye);
+  return normalize(inside * towardsEye + sqrt(max(1.0f - inside * inside, 0.0f)) * across);
+}
+
+SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
+  vec3 magnitude = abs(vertex);
+  if (!isFinite3(vertex) || max(magnitude.x, max(magnitude.y, magnitude.z)) > SPEC_SOLVER_MAX_COORDINATE)
+    return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
+
+  vec3 origin = vec3(p.origin);
+  float eyeDistance = length(vec3(p.eye) - origin);
+  float vertexDistance = length(vertex - origin);
+  vec3 towardsEye = eyeDistance > 0.0f ? (vec3(p.eye) - origin) / eyeDistance : vec3(0.0f, 0.0f, 1.0f);
+  vec3 towardsVertex = vertexDistance > 0.0f ? (vertex - origin) / vertexDistance : towardsEye;
+  SurfaceSample atVertex = evaluateSurface(p, towardsVertex SPEC_REFLECTOR_ARG);
+  float eyeRadius = evaluateSurface(p, towardsEye SPEC_REFLECTOR_ARG).radius;
+  vec3 projection = origin + atVertex.radius * towardsVertex;
+  float height = abs(vertexDistance - atVertex.radius);
+  if (height <= SPEC_SOLVER_TOUCHING * atVertex.radius)
+    return makeResult(projection, height, 0u, SPEC_SOLVER_CONVERGED);
+  if (!onReflectingSide(p, vertexDistance, atVertex.radius))
+    return makeResult(projection, height, 0u, SPEC_SOLVER_INSIDE);
+  if (!onReflectingSide(p, eyeDistance, eyeRadius))
+    return makeResult(projection, height, 0u, SPEC_SOLVER_NO_REFLECTION);
+
+  SolveState state;
+  if (p.kinds.x == SPEC_SOLVER_RH06) {
+    state = solveRh06(p, vertex, towardsVertex, towardsEye SPEC_REFLECTOR_ARG);
+  } else {
+    // Start on the arc between the projections A of V and B of E (on a sphere
+    // the answer lies on it, Ofek): its middle when V and E are far (the exact
+    // answer in the limit), moving to A as V comes down to the surface (and to B
+    // for E), as a plane mirror would divide AB in the ratio of the heights.
+    float eyeHeight = abs(eyeDistance - eyeRadius);
+    vec3 start = safeNormalize((eyeHeight / max(eyeDistance, 1.0e-30f)) * towardsVertex +
+                               (height / max(vertexDistance, 1.0e-30f)) * towardsEye);
+    if (dot(start, start) == 0.0f) start = tangentBasis(towardsEye).t1;  // V behind O
+    if (p.kinds.z == SPEC_MIRROR_OUTSIDE) start = withinHorizon(start, towardsEye, eyeRadius / eyeDistance);
+    // Finite differences must resolve the sharpest feature: the kink of |PV|
+    // (or |EP|) over a width of about the height of V (or E).
+    float feature = min(height, eyeHeight) / atVertex.radius;
+    state = solveRobust(p, vertex, start, feature SPEC_REFLECTOR_ARG);
+  }
+
+  PathSample s = state.best;
+  float pathToVertex = length(vertex - s.point);
+  if (!isFinite3(s.point) || isnan(pathToVertex) || isinf(pathToVertex))
+    return makeResult(projection, height, state.iterations, SPEC_SOLVER_MAX_ITERATIONS);
+
+  uint status = state.converged ? SPEC_SOLVER_CONVERGED : SPEC_SOLVER_MAX_ITERATIONS;
+  // Visibility is decided to the same accuracy as P: moving P by the tolerance
+  // (in world units at P) turns the normal by about that over the radius.
+  float slack = p.origin.w * length(vec3(p.eye) - s.point) / (p.eye.w * s.radius);
+  if (s.facing < -slack) {
+    status = SPEC_SOLVER_NO_REFLECTION;
+  } else if (status == SPEC_SOLVER_CONVERGED && p.kinds.z == SPEC_MIRROR_INSIDE) {
+    Hessian2 h = pathHessian(p, vertex, s, SPEC_ROBUST_FD_MIN SPEC_REFLECTOR_ARG);
+    float small = min(abs(h.smallEigen), abs(h.largeEigen));
+    float large = max(abs(h.smallEigen), abs(h.largeEigen));
+    if (h.smallEigen * h.largeEigen <= 0.0f || small < SPEC_SOLVER_UNSTABLE_RATIO * large)
+      status = SPEC_SOLVER_UNSTABLE;
+  }
+  return makeResult(s.point, pathToVertex, state.iterations, status);
+}
+
+SPEC_SHARED_END
+
+#endif

@@ -1,0 +1,56 @@
+#ifndef SPECULAR_SHARED_SOLVER_TYPES_H
+#define SPECULAR_SHARED_SOLVER_TYPES_H
+// The reflection solver's constants and std430 layouts, shared by the compute
+// shader and the C++ twin (reflection/solver/) so the two cannot disagree.
+#include "shared/compat.h"
+
+SPEC_SHARED_BEGIN
+
+// SolverResult::status
+#define SPEC_SOLVER_CONVERGED 0u       // the last step moved P less than the tolerance in pixels
+#define SPEC_SOLVER_MAX_ITERATIONS 1u  // ran out of iterations; P is the best estimate
+#define SPEC_SOLVER_NO_REFLECTION 2u   // E or V lies behind the tangent plane at P: nothing seen
+#define SPEC_SOLVER_INSIDE 3u          // V is on the non-reflecting side of the surface
+#define SPEC_SOLVER_INVALID_INPUT 4u   // a non-finite vertex
+#define SPEC_SOLVER_UNSTABLE 5u        // concave mirror: P is a saddle or a near-degenerate
+                                       // extremum (the middle zone of the paper's 4.4)
+#define SPEC_SOLVER_STATUS_COUNT 6u
+
+// SolverParams::kinds.x: the algorithm.
+#define SPEC_SOLVER_ROBUST 0u  // damped Newton in the tangent plane, line search
+#define SPEC_SOLVER_RH06 1u    // the paper's triangle secant method (section 3.3.3)
+
+// SolverParams::kinds.y: how r(d) and its gradient are evaluated.
+#define SPEC_REFLECTOR_SPHERE 0u     // closed form; O is the sphere's centre, radius in shape.w
+#define SPEC_REFLECTOR_ELLIPSOID 1u  // closed form; O anywhere inside the ellipsoid
+#define SPEC_REFLECTOR_CUBE_MAP 2u   // one RGBA32F cube-map read: (r, grad r) in world units
+
+// SolverParams::kinds.z: which side of the surface reflects.
+#define SPEC_MIRROR_OUTSIDE 0u  // a convex mirror seen from outside (the usual case)
+#define SPEC_MIRROR_INSIDE 1u   // the inner face reflects: E and V lie inside (a bowl)
+
+// Everything one dispatch needs: 128 bytes, so it also fits the push-constant
+// minimum (maxPushConstantsSize >= 128).
+struct SolverParams {
+  vec4 eye;         // xyz: E (world); w: pixels per radian at the eye (the stop rule's scale)
+  vec4 origin;      // xyz: O, centre of the star-shaped parameterisation; w: tolerance in pixels
+  vec4 shape;       // xyz: ellipsoid / sphere centre; w: sphere radius
+  vec4 toUnit0;     // rows of M = diag(1/radii) * axes^T: M (x - centre) maps the
+  vec4 toUnit1;     // ellipsoid onto the unit sphere (w unused)
+  vec4 toUnit2;
+  uvec4 kinds;      // x: SPEC_SOLVER_*, y: SPEC_REFLECTOR_*, z: SPEC_MIRROR_*, w: max iterations
+  uvec4 counts;     // x: vertex count; y: first vertex of this dispatch; zw unused
+};
+
+// One per scene vertex, std430 (32 bytes).
+struct SolverResult {
+  vec4 pointLength;  // xyz: P (world); w: |PV|, the depth of the reflected vertex
+  uint iterations;
+  uint status;       // SPEC_SOLVER_*
+  uint reserved0;
+  uint reserved1;
+};
+
+SPEC_SHARED_END
+
+#endif

@@ -1,0 +1,11 @@
+specular_add_test(specular_solver_tests
+  SOURCES
+    accuracy_test.cpp
+    concave_test.cpp
+    cube_map_test.cpp
+    scene_solve_test.cpp
+    solver_pass_test.cpp
+    stress_test.cpp
+    vertex_clouds.cpp
+  LIBS specular_solver specular_test_support
+)
