@@ -17,6 +17,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(SPECULAR_WERROR "Treat compiler warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside std::string concatenation at -O3
+  # (GCC bug 105329, fixed in 13); it names libstdc++'s code, not ours.
+  add_compile_options(-Wno-restrict)
+endif()
 if(SPECULAR_WERROR)
   add_compile_options(-Werror)
 endif()
