@@ -87,7 +87,7 @@ void addRoom(Scene& scene) {
 void addTable(Scene& scene) {
   const uint32_t wood = addMaterial(scene, "wood", {0.45f, 0.28f, 0.15f}, 0.0f, 0.7f);
   const float topThickness = 0.05f, legHalf = 0.03f;
-  const uint32_t top = addMesh(scene, makeBox({0.8f, 0.5f * topThickness, 0.5f}), "table top");
+  const uint32_t top = addMesh(scene, makeBox({0.8f, 0.5f * topThickness, 0.5f}, 32), "table top");
   const float legHeight = kTableHeight - topThickness;
   const uint32_t leg = addMesh(scene, makeBox({legHalf, 0.5f * legHeight, legHalf}), "table leg");
   addInstance(scene, "table top", top, wood, translate({0, kTableHeight - 0.5f * topThickness, 0}));
@@ -135,11 +135,11 @@ void addNeighbours(Scene& scene) {
               translate({-0.42f, kTableHeight + 0.03f, 0.22f}));
   const uint32_t ball = addMesh(scene, makeUvSphere(0.1f, 64, 32), "ball");
   addInstance(scene, "gold ball", ball, gold, translate({0.55f, kTableHeight + 0.1f, -0.15f}));
-  const uint32_t tallBox = addMesh(scene, makeBox({0.05f, 0.15f, 0.05f}), "tall box");
+  const uint32_t tallBox = addMesh(scene, makeBox({0.05f, 0.15f, 0.05f}, 8), "tall box");
   addInstance(scene, "white pillar", tallBox, white, translate({0.30f, kTableHeight + 0.15f, -0.38f}));
 
   // On the floor.
-  const uint32_t crate = addMesh(scene, makeBox({0.3f, 0.3f, 0.3f}), "crate");
+  const uint32_t crate = addMesh(scene, makeBox({0.3f, 0.3f, 0.3f}, 8), "crate");
   addInstance(scene, "crate", crate, red,
               glm::rotate(translate({-1.8f, 0.3f, -1.6f}), 0.3f, glm::vec3(0, 1, 0)));
   const uint32_t bigSphere = addMesh(scene, makeUvSphere(0.4f, 64, 32), "big sphere");

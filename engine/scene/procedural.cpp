@@ -63,27 +63,36 @@ Mesh makePlane(float size, uint32_t subdivisions) {
   return mesh;
 }
 
-Mesh makeBox(const glm::vec3& halfExtents) {
+Mesh makeBox(const glm::vec3& halfExtents, uint32_t subdivisions) {
   requirePositive("makeBox", "halfExtents.x", halfExtents.x);
   requirePositive("makeBox", "halfExtents.y", halfExtents.y);
   requirePositive("makeBox", "halfExtents.z", halfExtents.z);
+  requireAtLeast("makeBox", "subdivisions", subdivisions, 1);
   Mesh mesh;
   mesh.name = "box";
-  // Per face: the normal and two axes with cross(u, v) == normal, so the
-  // corners in (u, v) order are counter-clockwise seen from outside.
+  // Per face: the normal and two axes with cross(u, v) == normal, so a grid
+  // cell's corners in (u, v) order are counter-clockwise seen from outside.
   const glm::vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
   const glm::vec3 faces[6][3] = {{X, Y, Z},  {-X, Z, Y}, {Y, Z, X},
                                  {-Y, X, Z}, {Z, X, Y},  {-Z, Y, X}};
+  const uint32_t side = subdivisions + 1;
   for (const auto& face : faces) {
     const glm::vec3 &n = face[0], &u = face[1], &v = face[2];
     const uint32_t base = uint32_t(mesh.vertices.size());
-    for (int corner = 0; corner < 4; ++corner) {
-      const float su = (corner == 1 || corner == 2) ? 1.0f : -1.0f;
-      const float sv = (corner >= 2) ? 1.0f : -1.0f;
-      mesh.vertices.push_back({(n + su * u + sv * v) * halfExtents, n,
-                               glm::vec2(0.5f * (su + 1.0f), 0.5f * (sv + 1.0f))});
+    for (uint32_t j = 0; j < side; ++j) {
+      for (uint32_t i = 0; i < side; ++i) {
+        const glm::vec2 uv(float(i) / float(subdivisions), float(j) / float(subdivisions));
+        const glm::vec2 s = 2.0f * uv - 1.0f;
+        mesh.vertices.push_back({(n + s.x * u + s.y * v) * halfExtents, n, uv});
+      }
     }
-    mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    for (uint32_t j = 0; j < subdivisions; ++j) {
+      for (uint32_t i = 0; i < subdivisions; ++i) {
+        const uint32_t corner = base + j * side + i;
+        mesh.indices.insert(mesh.indices.end(),
+                            {corner, corner + 1, corner + side + 1, corner, corner + side + 1, corner + side});
+      }
+    }
   }
   return mesh;
 }

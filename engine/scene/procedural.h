@@ -14,8 +14,11 @@ namespace spec::scene {
 // facing +Y, split into subdivisions x subdivisions quads (at least 1).
 Mesh makePlane(float size, uint32_t subdivisions);
 
-// An axis-aligned box centred at the origin; 24 vertices (flat faces), 12 triangles.
-Mesh makeBox(const glm::vec3& halfExtents);
+// An axis-aligned box centred at the origin, flat faces, each face split into
+// subdivisions x subdivisions quads: 6 (s+1)^2 vertices, 12 s^2 triangles. The
+// reflection method moves vertices, not pixels, so a box seen in a mirror needs
+// the subdivisions (paper section 4.5).
+Mesh makeBox(const glm::vec3& halfExtents, uint32_t subdivisions = 1);
 
 // A UV sphere centred at the origin, poles on the Y axis. `segments` around
 // (at least 3), `rings` from pole to pole (at least 2):
