@@ -1,1 +1,19 @@
-# filled in by the samples/specular work
+# The `specular` command-line tool: build/bin/specular.
+add_executable(specular
+  main.cpp
+  arguments.cpp
+  scene_options.cpp
+  solver_arguments.cpp
+  output_options.cpp
+  gpu_session.cpp
+  render_methods.cpp
+  render_command.cpp
+  compare_sheet.cpp
+  compare_sheet_render.cpp
+  sheet_text.cpp
+  solve_command.cpp
+  compare_command.cpp
+)
+target_link_libraries(specular PRIVATE
+  specular_scene specular_image specular_gpu specular_render specular_reference specular_solver
+  specular_reflection_passes specular_envmap PkgConfig::STB)

@@ -1,0 +1,16 @@
+#pragma once
+// The solver options shared by `render --method exact` and `solve`:
+//   --solver robust|rh06  --max-iterations N  --tolerance PX  --cpu
+#include <string>
+#include <vector>
+
+#include "reflection/solver/solver_options.h"
+#include "samples/specular/arguments.h"
+
+namespace spec::cli {
+
+std::vector<std::string> solverValueOptionNames();  // the options that take a value
+std::string solverOptionsHelp();
+reflection::SolverOptions solverOptionsFromArguments(const Arguments& args);
+
+}  // namespace spec::cli

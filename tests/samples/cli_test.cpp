@@ -1,0 +1,161 @@
+// The `specular` tool as a user runs it: every bad input gets one line on
+// stderr naming the input, a non-zero exit code and no output file; good runs
+// write the images they promise.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/image/exr_io.h"
+#include "engine/image/png_io.h"
+#include "tests/samples/cli_runner.h"
+
+namespace spec::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t lineCount(const std::string& text) {
+  size_t lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines + (!text.empty() && text.back() != '\n');
+}
+
+bool folderIsEmpty(const std::string& folder) { return fs::is_empty(folder); }
+
+struct BadArguments {
+  std::vector<std::string> args;
+  std::string mentioned;  // the error line must name this
+};
+
+TEST(SpecularCli, HelpDescribesEveryRenderOption) {
+  const CliRun run = runCli({"render", "--help"});
+  EXPECT_EQ(run.exitCode, 0);
+  for (const char* option : {"--scene", "--size", "--eye", "--target", "--up", "--fov", "--camera", "--out",
+                             "--out-mask", "--method", "--validate", "--device", "--exposure", "--tonemap"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+  const CliRun top = runCli({"--help"});
+  EXPECT_EQ(top.exitCode, 0);
+  for (const char* command : {"render", "solve", "compare"}) EXPECT_NE(top.out.find(command), std::string::npos);
+}
+
+TEST(SpecularCli, NonsenseOptionValuesAreUsageErrors) {
+  const std::string folder = freshTestFolder("bad-options");
+  const std::string out = folder + "/image.png";
+  const std::vector<BadArguments> cases = {
+      {{"render", "--size", "0x5", "--out", out}, "--size 0x5"},
+      {{"render", "--size", "abc", "--out", out}, "--size abc"},
+      {{"render", "--size", "100000x10", "--out", out}, "--size 100000x10"},
+      {{"render", "--fov", "400", "--out", out}, "--fov 400"},
+      {{"render", "--fov", "0", "--out", out}, "--fov 0"},
+      {{"render", "--fov", "nan", "--out", out}, "--fov nan"},
+      {{"render", "--eye", "1,2", "--out", out}, "--eye 1,2"},
+      {{"render", "--eye", "0,0,0", "--target", "0,0,0", "--out", out}, "--eye"},
+      {{"render", "--up", "0,0,-1", "--eye", "0,0,5", "--target", "0,0,0", "--out", out}, "--up"},
+      {{"render", "--method", "magic", "--out", out}, "--method magic"},
+      {{"render", "--device", "-1", "--out", out}, "--device -1"},
+      {{"render", "--bounces", "99", "--out", out}, "--bounces 99"},
+      {{"render", "--camera", "nosuch", "--out", out}, "--camera nosuch"},
+      {{"render", "--out", folder + "/image.jpg"}, "image.jpg"},
+      {{"render", "--frobnicate", "--out", out}, "--frobnicate"},
+      {{"render", "--size"}, "--size"},
+      {{"frobnicate"}, "frobnicate"},
+  };
+  for (const BadArguments& bad : cases) {
+    const CliRun run = runCli(bad.args);
+    EXPECT_EQ(run.exitCode, 2) << bad.mentioned << ": " << run.err;
+    EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+    EXPECT_NE(run.err.find(bad.mentioned), std::string::npos) << run.err;
+  }
+  EXPECT_TRUE(folderIsEmpty(folder));
+}
+
+TEST(SpecularCli, BadSceneFilesFailWithOneLineAndNoOutput) {
+  const std::string folder = freshTestFolder("bad-scenes");
+  const std::string malformed = folder + "/malformed.gltf";
+  std::ofstream(malformed) << "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { ";
+  const std::string missing = folder + "/missing.gltf";
+  const std::string out = folder + "/image.exr";
+  for (const std::string& scene : {missing, malformed}) {
+    const CliRun run = runCli({"render", "--scene", scene, "--size", "32x32", "--out", out});
+    EXPECT_EQ(run.exitCode, 1) << run.err;
+    EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+    EXPECT_NE(run.err.find(scene), std::string::npos) << run.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(malformed);
+  EXPECT_TRUE(folderIsEmpty(folder));
+}
+
+// Raster and reference render the built-in scene with the same camera; without
+// reflections (bounces 0) they must cover the same pixels and agree in mean
+// brightness: shadow-map filtering against exact shadows is the only known
+// difference, a few percent of edge pixels.
+TEST(SpecularCli, BuiltinSceneRasterMatchesReferenceCoverageAndBrightness) {
+  const std::string folder = freshTestFolder("builtin");
+  const std::string raster = folder + "/raster.exr";
+  const std::string reference = folder + "/reference.exr";
+  const std::string mask = folder + "/mask.png";
+  const CliRun rasterRun = runCli(
+      {"render", "--scene", "builtin", "--size", "160x120", "--method", "none", "--validate", "--out", raster,
+       "--out-mask", mask});
+  ASSERT_EQ(rasterRun.exitCode, 0) << rasterRun.err;
+  EXPECT_NE(rasterRun.out.find("triangles"), std::string::npos);
+  EXPECT_NE(rasterRun.out.find("gpu pass forward"), std::string::npos);
+  const CliRun referenceRun = runCli({"render", "--scene", "builtin", "--size", "160x120", "--method",
+                                      "embree", "--bounces", "0", "--out", reference});
+  ASSERT_EQ(referenceRun.exitCode, 0) << referenceRun.err;
+
+  const image::ImageRGBA a = image::readExr(raster);
+  const image::ImageRGBA b = image::readExr(reference);
+  ASSERT_EQ(a.width, 160u);
+  ASSERT_EQ(a.height, 120u);
+  double coveredA = 0, coveredB = 0, brightA = 0, brightB = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    coveredA += a.pixels[i].a > 0.0f;
+    coveredB += b.pixels[i].a > 0.0f;
+    brightA += (a.pixels[i].r + a.pixels[i].g + a.pixels[i].b) / 3.0;
+    brightB += (b.pixels[i].r + b.pixels[i].g + b.pixels[i].b) / 3.0;
+  }
+  const double pixels = double(a.pixels.size());
+  EXPECT_GT(coveredA / pixels, 0.95) << "the room fills the default view";
+  EXPECT_NEAR(coveredA / pixels, coveredB / pixels, 0.005);
+  EXPECT_GT(brightA / pixels, 0.01) << "the scene is lit";
+  EXPECT_NEAR(brightA / brightB, 1.0, 0.03);
+
+  const image::Mask reflector = image::readMaskPng(mask);
+  double masked = 0;
+  for (uint8_t v : reflector.values) masked += v;
+  EXPECT_GT(masked / pixels, 0.02) << "the teapot body is visible";
+  EXPECT_LT(masked / pixels, 0.5);
+}
+
+TEST(SpecularCli, CompareReportsMetricsAsTextAndJson) {
+  const std::string folder = freshTestFolder("compare");
+  image::ImageRGBA a(8, 8, glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
+  image::ImageRGBA b = a;
+  b.at(3, 4) = glm::vec4(1.0f);
+  image::writeExr(folder + "/a.exr", a);
+  image::writeExr(folder + "/b.exr", b);
+  const CliRun text = runCli({"compare", folder + "/a.exr", folder + "/b.exr", "--out-diff", folder + "/d.png"});
+  ASSERT_EQ(text.exitCode, 0) << text.err;
+  EXPECT_NE(text.out.find("PSNR"), std::string::npos) << text.out;
+  EXPECT_TRUE(fs::exists(folder + "/d.png"));
+  const CliRun json = runCli({"compare", folder + "/a.exr", folder + "/b.exr", "--json"});
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  const nlohmann::json result = nlohmann::json::parse(json.out);
+  EXPECT_EQ(result["pixelCount"].get<uint64_t>(), 64u);
+  EXPECT_EQ(result["pixelsOverThreshold"].get<uint64_t>(), 1u);
+
+  image::writeExr(folder + "/small.exr", image::ImageRGBA(4, 4));
+  const CliRun mismatch = runCli({"compare", folder + "/a.exr", folder + "/small.exr"});
+  EXPECT_EQ(mismatch.exitCode, 1);
+  EXPECT_EQ(lineCount(mismatch.err), 1u) << mismatch.err;
+  const CliRun missing = runCli({"compare", folder + "/a.exr", folder + "/nope.exr"});
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.err.find("nope.exr"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace spec::testing
