@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine, builds, and runs the sample or the tests.
 #   ./setup.sh run    install what is missing, build, render the sample scene to out/
+#                     (exact reflections, plus a sheet comparing them with the
+#                     environment map and the Embree reference)
 #   ./setup.sh test   install what is missing, build, run the whole test suite
 #   ./setup.sh build  install what is missing and build only
 set -euo pipefail
@@ -50,7 +52,8 @@ case "${1:-}" in
     mkdir -p out
     "$BUILD_DIR/bin/specular" render --scene builtin --size 1024x768 --out out/sample.exr
     "$BUILD_DIR/bin/specular" render --scene builtin --size 1024x768 --out out/sample.png
-    echo "setup: wrote out/sample.exr and out/sample.png"
+    "$BUILD_DIR/bin/specular" render --scene builtin --size 512x512 --compare --out out/compare.png
+    echo "setup: wrote out/sample.exr, out/sample.png and out/compare.png"
     ;;
   test)
     install_packages
