@@ -6,6 +6,7 @@
 
 #include "engine/base/error.h"
 #include "reflection/reference/analytic_geometry.h"
+#include "reflection/shape/embree_ray.h"
 
 namespace spec::reference {
 namespace {
@@ -120,18 +121,7 @@ bool EmbreeScene::intersect(const glm::vec3& origin, const glm::vec3& direction,
                             SurfaceHit& hit) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit query{};
-  query.ray.org_x = origin.x;
-  query.ray.org_y = origin.y;
-  query.ray.org_z = origin.z;
-  query.ray.dir_x = direction.x;
-  query.ray.dir_y = direction.y;
-  query.ray.dir_z = direction.z;
-  query.ray.tnear = tNear;
-  query.ray.tfar = tFar;
-  query.ray.mask = 0xFFFFFFFFu;
-  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit query = reflection::makeEmbreeRayHit(origin, direction, tNear, tFar);
   rtcIntersect1(scene_.get(), &context, &query);
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
 
@@ -175,16 +165,7 @@ void EmbreeScene::fillTriangleHit(const RTCHit& rtcHit, SurfaceHit& hit) const {
 bool EmbreeScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float tFar) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRay ray{};
-  ray.org_x = origin.x;
-  ray.org_y = origin.y;
-  ray.org_z = origin.z;
-  ray.dir_x = direction.x;
-  ray.dir_y = direction.y;
-  ray.dir_z = direction.z;
-  ray.tnear = 0.0f;
-  ray.tfar = tFar;
-  ray.mask = 0xFFFFFFFFu;
+  RTCRay ray = reflection::makeEmbreeRay(origin, direction, 0.0f, tFar);
   rtcOccluded1(scene_.get(), &context, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }

@@ -9,6 +9,7 @@
 
 #include "engine/base/error.h"
 #include "engine/gpu/scope_exit.h"
+#include "reflection/shape/embree_ray.h"
 #include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::reflection {
@@ -31,17 +32,7 @@ struct Hit {
 Hit castRay(RTCScene scene, const glm::vec3& origin, const glm::vec3& direction, float tNear) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit query{};
-  query.ray.org_x = origin.x;
-  query.ray.org_y = origin.y;
-  query.ray.org_z = origin.z;
-  query.ray.dir_x = direction.x;
-  query.ray.dir_y = direction.y;
-  query.ray.dir_z = direction.z;
-  query.ray.tnear = tNear;
-  query.ray.tfar = INFINITY;
-  query.ray.mask = 0xFFFFFFFFu;
-  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit query = makeEmbreeRayHit(origin, direction, tNear, INFINITY);
   rtcIntersect1(scene, &context, &query);
   Hit hit;
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
