@@ -80,7 +80,8 @@ SPEC_FN Hessian2 pathHessian(SolverParams p, vec3 vertex, PathSample s, float st
   return makeHessian2(xx, xy, yy);
 }
 
-// The Newton step in tangent coordinates for gradient g and Hessian h.
+// The Newton step in tangent coordinates for gradient g and Hessian h; with
+// `concave`, the Levenberg-Marquardt step on |g|^2 instead.
 SPEC_FN vec2 newtonStep(Hessian2 h, vec2 g, bool concave) {
   float scale = max(abs(h.smallEigen), abs(h.largeEigen));
   if (!(scale > 0.0f)) return -g;  // flat: plain gradient descent (the step is clamped later)
@@ -135,6 +136,8 @@ SPEC_FN SolveState solveRobust(SolverParams p, vec3 vertex, vec3 start, float fe
   float fdMax = clamp(0.1f * feature, SPEC_ROBUST_FD_FLOOR, SPEC_ROBUST_FD_MAX);
   float fdMin = min(SPEC_ROBUST_FD_MIN, fdMax);
   float fdStep = fdMax;
+  // Switched on when the shifted Newton step stalls under the gradient merit.
+  bool descendGradient = false;
   while (state.iterations < p.kinds.w && !state.converged) {
     state.iterations += 1u;
     PathSample s = state.best;
@@ -142,7 +145,7 @@ SPEC_FN SolveState solveRobust(SolverParams p, vec3 vertex, vec3 start, float fe
     vec2 g = vec2(dot(s.gradient, basis.t1), dot(s.gradient, basis.t2));
     Hessian2 h = pathHessian(p, vertex, s, fdStep SPEC_REFLECTOR_ARG);
 
-    vec2 step2 = newtonStep(h, g, concave);
+    vec2 step2 = newtonStep(h, g, concave || descendGradient);
     vec3 step = step2.x * basis.t1 + step2.y * basis.t2;
     float stepLength = length(step);
     if (!(stepLength <= SPEC_ROBUST_MAX_STEP)) step *= SPEC_ROBUST_MAX_STEP / max(stepLength, 1.0e-30f);
@@ -174,6 +177,16 @@ SPEC_FN SolveState solveRobust(SolverParams p, vec3 vertex, vec3 start, float fe
         break;
       }
       t *= 0.5f;
+    }
+    if (t < 1.0f / float(1u << SPEC_ROBUST_LINE_SEARCH_STEPS) && gradientMerit && !descendGradient &&
+        h.smallEigen < 0.0f) {
+      // Where H is indefinite (a star-shaped mesh's non-convex parts: a
+      // teapot's neck, its base beside a vertex almost touching it) the shifted
+      // Newton step descends the path length but not |g|^2, so the search
+      // stalls. Retry from here with the Levenberg-Marquardt step, which
+      // descends |g|^2 whatever H's signs.
+      descendGradient = true;
+      continue;
     }
     if (t < 1.0f / float(1u << SPEC_ROBUST_LINE_SEARCH_STEPS)) {
       // Stalled: float can resolve no further descent. Converged if the Newton
