@@ -1,15 +1,24 @@
 #include "samples/specular/solver_arguments.h"
 
+#include <cstdio>
+
 namespace spec::cli {
 
 std::vector<std::string> solverValueOptionNames() { return {"--solver", "--max-iterations", "--tolerance"}; }
 
 std::string solverOptionsHelp() {
-  return "  --solver robust|rh06   robust: damped Newton with line search (default);\n"
-         "                         rh06: the paper's triangle secant method\n"
-         "  --max-iterations N     iteration limit per vertex, 1..1000 (default 16)\n"
+  const reflection::SolverOptions defaults;
+  char tolerance[32];
+  std::snprintf(tolerance, sizeof(tolerance), "%g", defaults.tolerancePx);
+  return std::string("  --solver robust|rh06   robust: damped Newton with line search (default);\n"
+                     "                         rh06: the paper's triangle secant method\n"
+                     "  --max-iterations N     iteration limit per vertex, 1..1000 (default ") +
+         std::to_string(defaults.maxIterations) +
+         ")\n"
          "  --tolerance PX         stop once a step moves the reflection less than PX pixels,\n"
-         "                         (0, 100] (default 0.25)\n"
+         "                         (0, 100] (default " +
+         tolerance +
+         ")\n"
          "  --cpu                  run the solver's C++ twin instead of the compute shader\n";
 }
 
