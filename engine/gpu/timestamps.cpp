@@ -1,5 +1,7 @@
 #include "engine/gpu/timestamps.h"
 
+#include <algorithm>
+
 #include "engine/base/error.h"
 #include "engine/gpu/check.h"
 #include "engine/gpu/context.h"
@@ -74,6 +76,16 @@ std::vector<PassTime> readTimestamps(VkDevice device, const TimestampQueries& qu
                                                                queries.periodNs)});
   }
   return times;
+}
+
+std::vector<PassTime> readTimestampTotals(VkDevice device, const TimestampQueries& queries) {
+  std::vector<PassTime> totals;
+  for (const PassTime& time : readTimestamps(device, queries)) {
+    auto same = std::find_if(totals.begin(), totals.end(), [&](const PassTime& t) { return t.name == time.name; });
+    if (same == totals.end()) totals.push_back(time);
+    else same->milliseconds += time.milliseconds;
+  }
+  return totals;
 }
 
 double elapsedMilliseconds(uint64_t beginTicks, uint64_t endTicks, uint64_t validMask,

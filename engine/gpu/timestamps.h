@@ -44,6 +44,10 @@ void endPass(VkCommandBuffer cmd, TimestampQueries& queries, uint32_t pass);
 // a pass that was begun but not ended (its query would never be written).
 std::vector<PassTime> readTimestamps(VkDevice device, const TimestampQueries& queries);
 
+// readTimestamps with passes of the same name added together, in first-seen
+// order (a pass recorded once per reflector reports one total).
+std::vector<PassTime> readTimestampTotals(VkDevice device, const TimestampQueries& queries);
+
 // end - begin in milliseconds, for timestamps that count modulo 2^validBits
 // (validMask = 2^validBits - 1): a counter that wrapped once still gives the
 // right interval.

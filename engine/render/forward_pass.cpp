@@ -9,6 +9,7 @@
 #include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/rendering.h"
 #include "engine/gpu/shader_module.h"
 #include "engine/render/scope_guard.h"
 #include "forward_lit_frag.spv.h"
@@ -53,16 +54,6 @@ VkPipeline createVariant(VkDevice device, VkPipelineLayout layout, VkShaderModul
   return gpu::createGraphicsPipeline(device, layout, desc);
 }
 
-VkRenderingAttachmentInfo clearedAttachment(VkImageView view, VkImageLayout layout,
-                                            VkClearValue clear) {
-  VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  attachment.imageView = view;
-  attachment.imageLayout = layout;
-  attachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  attachment.clearValue = clear;
-  return attachment;
-}
 
 // The write accesses of a mask: reads need only the execution dependency.
 VkAccessFlags2 writesOf(VkAccessFlags2 access) {
@@ -192,11 +183,13 @@ void recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuSc
   VkClearValue farDepth{};
   farDepth.depthStencil = {1.0f, 0};
   const VkRenderingAttachmentInfo colors[] = {
-      clearedAttachment(targets.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, black),
-      clearedAttachment(targets.instanceId.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                        noInstance)};
-  const VkRenderingAttachmentInfo depthStencil = clearedAttachment(
-      targets.depthStencil.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, farDepth);
+      gpu::renderingAttachment(targets.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                               VK_ATTACHMENT_LOAD_OP_CLEAR, black),
+      gpu::renderingAttachment(targets.instanceId.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                               VK_ATTACHMENT_LOAD_OP_CLEAR, noInstance)};
+  const VkRenderingAttachmentInfo depthStencil =
+      gpu::renderingAttachment(targets.depthStencil.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                               VK_ATTACHMENT_LOAD_OP_CLEAR, farDepth);
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, targets.extent};
   rendering.layerCount = 1;

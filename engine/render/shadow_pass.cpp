@@ -9,6 +9,7 @@
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/memory.h"
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/rendering.h"
 #include "engine/gpu/sampler.h"
 #include "engine/gpu/shader_module.h"
 #include "engine/render/scope_guard.h"
@@ -147,12 +148,11 @@ void recordShadowPass(VkCommandBuffer cmd, const ShadowPass& pass, const GpuScen
 
   const VkExtent2D extent = pass.depth.extent;
   for (size_t layer = 0; layer < pass.layerViews.size(); ++layer) {
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = pass.layerViews[layer];
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
+    VkClearValue farDepth{};
+    farDepth.depthStencil = {1.0f, 0};
+    const VkRenderingAttachmentInfo depth =
+        gpu::renderingAttachment(pass.layerViews[layer], VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                 VK_ATTACHMENT_LOAD_OP_CLEAR, farDepth);
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, extent};
     rendering.layerCount = 1;

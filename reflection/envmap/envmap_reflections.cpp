@@ -9,9 +9,10 @@
 #include "engine/gpu/context.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/rendering.h"
 #include "engine/gpu/sampler.h"
-#include "engine/gpu/shader_module.h"
 #include "engine/gpu/scope_exit.h"
+#include "engine/gpu/shader_module.h"
 #include "engine/scene/camera.h"
 #include "envmap_reflection_frag.spv.h"
 #include "reflector_surface_vert.spv.h"
@@ -210,17 +211,13 @@ void recordEnvMapReflections(VkCommandBuffer cmd, EnvMapReflections& reflections
                             gpu::image_use::DepthStencilAttachment.access)};
   gpu::pipelineBarrier(cmd, {}, before);
 
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = targets.color.view;
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = reflections.depth.view;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {1.0f, 0};
+  const VkRenderingAttachmentInfo color = gpu::renderingAttachment(
+      targets.color.view, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD);
+  VkClearValue farDepth{};
+  farDepth.depthStencil = {1.0f, 0};
+  const VkRenderingAttachmentInfo depth =
+      gpu::renderingAttachment(reflections.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                               VK_ATTACHMENT_LOAD_OP_CLEAR, farDepth, VK_ATTACHMENT_STORE_OP_DONT_CARE);
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, targets.extent};
   rendering.layerCount = 1;
@@ -266,14 +263,7 @@ std::vector<gpu::PassTime> readEnvMapPassTimes(VkDevice device,
                                                const EnvMapReflections& reflections) {
   if (!reflections.timestamps.pool || reflections.timestamps.passNames.empty()) return {};
   // Summed over reflectors, in first-seen order.
-  std::vector<gpu::PassTime> summed;
-  for (const gpu::PassTime& time : gpu::readTimestamps(device, reflections.timestamps)) {
-    auto same = std::find_if(summed.begin(), summed.end(),
-                             [&](const gpu::PassTime& t) { return t.name == time.name; });
-    if (same == summed.end()) summed.push_back(time);
-    else same->milliseconds += time.milliseconds;
-  }
-  return summed;
+  return gpu::readTimestampTotals(device, reflections.timestamps);
 }
 
 }  // namespace spec::reflection

@@ -4,6 +4,7 @@
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/pipeline.h"
+#include "engine/gpu/rendering.h"
 #include "shared/reflection_passes.h"
 
 namespace spec::reflection::detail {
@@ -17,16 +18,6 @@ constexpr VkImageLayout kColorAttachment = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTI
 constexpr VkImageAspectFlags kDepthStencilAspects =
     VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
 
-VkRenderingAttachmentInfo attachment(VkImageView view, VkImageLayout layout,
-                                     VkAttachmentLoadOp load, VkClearValue clear = {}) {
-  VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  info.imageView = view;
-  info.imageLayout = layout;
-  info.loadOp = load;
-  info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  info.clearValue = clear;
-  return info;
-}
 
 VkClearValue depthClear() {
   VkClearValue clear{};
@@ -118,7 +109,7 @@ void recordBackFaces(VkCommandBuffer cmd, const ExactReflections& r, const Exact
                     gpu::image_use::DepthStencilAttachment.stage,
                     gpu::image_use::DepthStencilAttachment.access);
   const VkRenderingAttachmentInfo depth =
-      attachment(x.backDepth.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
+      gpu::renderingAttachment(x.backDepth.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
   beginRendering(cmd, extent, nullptr, &depth, nullptr);
   if (x.closed) {
     const render::GpuScene& scene = *r.renderer->scene;
@@ -155,9 +146,9 @@ void recordReflectedScene(VkCommandBuffer cmd, const ExactReflections& r, const 
 
   VkClearValue black{};
   const VkRenderingAttachmentInfo color =
-      attachment(r.reflection.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
+      gpu::renderingAttachment(r.reflection.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
   const VkRenderingAttachmentInfo depth =
-      attachment(r.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
+      gpu::renderingAttachment(r.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
   beginRendering(cmd, r.renderer->targets.extent, &color, &depth, &depth);
   const gpu_shared::ReflectionPush push = pushFor(r, x);
 
@@ -208,12 +199,12 @@ void recordComposite(VkCommandBuffer cmd, const ExactReflections& r, const Exact
   gpu::pipelineBarrier(cmd, {}, before);
 
   const VkRenderingAttachmentInfo color =
-      attachment(targets.color.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
+      gpu::renderingAttachment(targets.color.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
   // Depth cleared for the reflector's own frontmost-surface test; stencil kept.
   const VkRenderingAttachmentInfo depth =
-      attachment(r.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
+      gpu::renderingAttachment(r.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
   const VkRenderingAttachmentInfo stencil =
-      attachment(r.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
+      gpu::renderingAttachment(r.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
   beginRendering(cmd, targets.extent, &color, &depth, &stencil);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.compositePipeline);
   const render::GpuScene& scene = *r.renderer->scene;

@@ -353,14 +353,8 @@ void collectExactResults(VkDevice device, ExactReflections& r) {
 
 std::vector<gpu::PassTime> readExactPassTimes(VkDevice device, const ExactReflections& r) {
   if (!r.timestamps.pool || r.timestamps.passNames.empty()) return {};
-  std::vector<gpu::PassTime> summed;
-  for (const gpu::PassTime& time : gpu::readTimestamps(device, r.timestamps)) {
-    auto same = std::find_if(summed.begin(), summed.end(),
-                             [&](const gpu::PassTime& t) { return t.name == time.name; });
-    if (same == summed.end()) summed.push_back(time);
-    else same->milliseconds += time.milliseconds;
-  }
-  return summed;
+  // Summed over reflectors, in first-seen order.
+  return gpu::readTimestampTotals(device, r.timestamps);
 }
 
 }  // namespace spec::reflection
