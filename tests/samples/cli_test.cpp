@@ -131,6 +131,51 @@ TEST(SpecularCli, BuiltinSceneRasterMatchesReferenceCoverageAndBrightness) {
   EXPECT_LT(masked / pixels, 0.5);
 }
 
+// `solve` writes one row per solved vertex with the documented header, the same
+// rows from the compute shader and the CPU twin, and refuses nonsense limits.
+TEST(SpecularCli, SolveWritesTheDocumentedCsvOnGpuAndCpu) {
+  const std::string folder = freshTestFolder("solve");
+  std::vector<std::vector<std::string>> tables;
+  for (const char* device : {"--validate", "--cpu"}) {
+    const std::string csv = folder + "/solve" + device + ".csv";
+    const CliRun run = runCli({"solve", "--scene", "builtin", "--size", "128x128", device, "--out", csv});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_NE(run.out.find("converged"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("iterations: mean"), std::string::npos) << run.out;
+    std::ifstream file(csv);
+    std::string line;
+    ASSERT_TRUE(std::getline(file, line));
+    EXPECT_EQ(line, "mesh,vertex,x,y,z,px,py,pz,path_length,iterations,status");
+    std::vector<std::string> statuses;
+    while (std::getline(file, line)) statuses.push_back(line.substr(line.rfind(',') + 1));
+    EXPECT_GT(statuses.size(), 10000u) << "every vertex of the built-in scene";
+    size_t converged = 0;
+    for (const std::string& status : statuses) {
+      EXPECT_TRUE(status == "converged" || status == "max_iterations" || status == "no_reflection" ||
+                  status == "inside" || status == "invalid_input" || status == "unstable")
+          << status;
+      converged += status == "converged";
+    }
+    EXPECT_GT(converged, statuses.size() / 2);
+    tables.push_back(statuses);
+  }
+  ASSERT_EQ(tables[0].size(), tables[1].size());
+  size_t same = 0;
+  for (size_t i = 0; i < tables[0].size(); ++i) same += tables[0][i] == tables[1][i];
+  EXPECT_GT(double(same) / double(tables[0].size()), 0.99) << "GPU and CPU twin agree on statuses";
+
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"solve", "--max-iterations", "0", "--out", folder + "/x.csv"},
+        std::vector<std::string>{"solve", "--tolerance", "-1", "--out", folder + "/x.csv"},
+        std::vector<std::string>{"solve", "--solver", "newton", "--out", folder + "/x.csv"},
+        std::vector<std::string>{"solve", "--scene", "builtin"}}) {
+    const CliRun run = runCli(bad);
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+  }
+  EXPECT_FALSE(fs::exists(folder + "/x.csv"));
+}
+
 TEST(SpecularCli, CompareReportsMetricsAsTextAndJson) {
   const std::string folder = freshTestFolder("compare");
   image::ImageRGBA a(8, 8, glm::vec4(0.25f, 0.25f, 0.25f, 1.0f));
