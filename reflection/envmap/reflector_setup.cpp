@@ -34,6 +34,11 @@ ReflectorSetup reflectorSetup(const scene::Scene& scene, const ReflectorSurface&
   setup.surface = surface;
   setup.model = std::move(model);
   instanceBounds(scene, surface.instance, setup.boundsMin, setup.boundsMax);
+  // A closed-form surface stands for the whole ellipsoid; where the mesh covers
+  // only part of it (an open bowl), the solver must not find reflections on the rest.
+  const bool analytic = setup.model.evaluation != ReflectorEvaluation::CubeMap;
+  if (analytic && setup.model.clip == glm::vec4(0.0f))
+    setup.model.clip = clipToBounds(setup.model.ellipsoid, setup.model.origin, setup.boundsMin, setup.boundsMax);
   return setup;
 }
 

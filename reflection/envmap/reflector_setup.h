@@ -29,7 +29,10 @@ struct ReflectorSetup {
 std::vector<ReflectorSetup> defaultReflectorSetups(const scene::Scene& scene,
                                                    uint32_t meshCubeFaceSize = 256);
 
-// A setup with a caller-chosen model, e.g. a concave bowl's inner sphere.
+// A setup with a caller-chosen model, e.g. a concave bowl's inner sphere. An
+// analytic model without a clip gets the one the instance's bounds imply
+// (clipToBounds in reflection/solver/reflector_model.h), so an open bowl's
+// missing part reflects nothing.
 ReflectorSetup reflectorSetup(const scene::Scene& scene, const ReflectorSurface& surface,
                               ReflectorModel model);
 

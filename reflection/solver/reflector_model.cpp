@@ -1,5 +1,6 @@
 #include "reflection/solver/reflector_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/base/error.h"
@@ -37,6 +38,35 @@ ReflectorModel cubeMapReflector(std::shared_ptr<const ReflectorCubeMap> cubeMap,
   return model;
 }
 
+glm::vec4 clipToBounds(const Ellipsoid& ellipsoid, const glm::vec3& origin, const glm::vec3& boundsMin,
+                       const glm::vec3& boundsMax) {
+  glm::vec4 clip(0.0f);
+  float deepestCut = 0.0f;
+  for (int axis = 0; axis < 3; ++axis) {
+    // The ellipsoid's half extent along a world axis: |diag(radii) axes^T e_axis|.
+    float halfExtent = 0.0f;
+    for (int j = 0; j < 3; ++j) {
+      const float reach = ellipsoid.axes[j][axis] * ellipsoid.radii[j];
+      halfExtent += reach * reach;
+    }
+    halfExtent = std::sqrt(halfExtent);
+    const float low = ellipsoid.center[axis] - halfExtent;
+    const float high = ellipsoid.center[axis] + halfExtent;
+    const float threshold = 0.02f * halfExtent;  // 1% of the full extent
+    glm::vec3 n(0.0f);
+    n[axis] = 1.0f;
+    if (high - boundsMax[axis] > std::max(threshold, deepestCut)) {
+      deepestCut = high - boundsMax[axis];
+      clip = glm::vec4(n, boundsMax[axis] - origin[axis]);
+    }
+    if (boundsMin[axis] - low > std::max(threshold, deepestCut)) {
+      deepestCut = boundsMin[axis] - low;
+      clip = glm::vec4(-n, origin[axis] - boundsMin[axis]);
+    }
+  }
+  return clip;
+}
+
 SolverView solverView(const scene::Camera& camera, uint32_t width, uint32_t height) {
   if (width == 0 || height == 0) fail("image size", "width and height must be positive");
   if (!(camera.yfovDegrees > 0.0f && camera.yfovDegrees < 180.0f))
@@ -56,19 +86,26 @@ gpu_shared::SolverParams makeSolverParams(const ReflectorModel& reflector, const
     fail("camera", "pixels per radian must be positive");
   if (reflector.evaluation == ReflectorEvaluation::CubeMap && !reflector.cubeMap)
     fail("reflector", "cube-map evaluation without a cube map");
+  const glm::vec3 clipNormal(reflector.clip);
+  const float clipLength = glm::length(clipNormal);
+  if (!std::isfinite(reflector.clip.w) || !std::isfinite(clipLength) ||
+      !(clipLength == 0.0f || std::abs(clipLength - 1.0f) <= 1e-4f))
+    fail("reflector", "clip plane must have a unit (or zero) normal and a finite offset");
 
   gpu_shared::SolverParams p{};
   p.eye = glm::vec4(view.eye, view.pixelsPerRadian);
   p.origin = glm::vec4(reflector.origin, options.tolerancePx);
   const Ellipsoid& e = reflector.ellipsoid;
   p.shape = glm::vec4(e.center, e.radii.x);
-  // Rows of M = diag(1/radii) axes^T are the axes scaled by 1/radius.
-  p.toUnit0 = glm::vec4(e.axes[0] / e.radii.x, 0.0f);
-  p.toUnit1 = glm::vec4(e.axes[1] / e.radii.y, 0.0f);
-  p.toUnit2 = glm::vec4(e.axes[2] / e.radii.z, 0.0f);
+  // Rows of M = diag(1/radii) axes^T are the axes scaled by 1/radius; their w
+  // holds the clip's normal.
+  p.toUnit0 = glm::vec4(e.axes[0] / e.radii.x, reflector.clip.x);
+  p.toUnit1 = glm::vec4(e.axes[1] / e.radii.y, reflector.clip.y);
+  p.toUnit2 = glm::vec4(e.axes[2] / e.radii.z, reflector.clip.z);
   p.kinds = glm::uvec4(uint32_t(options.kind), uint32_t(reflector.evaluation), uint32_t(reflector.side),
                        options.maxIterations);
-  p.counts = glm::uvec4(vertexCount, 0u, 0u, 0u);
+  p.counts = glm::uvec2(vertexCount, 0u);
+  p.clipOffset = reflector.clip.w;
   return p;
 }
 

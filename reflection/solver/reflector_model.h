@@ -33,7 +33,19 @@ struct ReflectorModel {
   glm::vec3 origin{0.0f};  // O, world space
   Ellipsoid ellipsoid;     // Sphere and Ellipsoid evaluation
   std::shared_ptr<const ReflectorCubeMap> cubeMap;  // CubeMap evaluation
+  // An open reflector (a bowl) is the part n . (P - O) <= clip.w of the surface
+  // above, n = clip.xyz a unit vector; n = 0 (the default): the closed surface.
+  // The solver reports a P beyond the plane as no reflection.
+  glm::vec4 clip{0.0f};
 };
+
+// The clip of an open reflector whose instance covers only the world-space box
+// [boundsMin, boundsMax] of its fitted `ellipsoid` seen from `origin`: the one
+// face of the box that cuts the most off the ellipsoid's own bounding box
+// (more than 1% of its extent), as the plane n . (P - origin) <= offset;
+// zero when the box holds the whole ellipsoid.
+glm::vec4 clipToBounds(const Ellipsoid& ellipsoid, const glm::vec3& origin, const glm::vec3& boundsMin,
+                       const glm::vec3& boundsMax);
 
 // The closed-form model of an ellipsoid seen from `origin`; the sphere fast path
 // when the radii are equal and O is the centre. Throws spec::Error when O is not

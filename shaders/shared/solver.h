@@ -44,6 +44,29 @@ SPEC_FN vec3 withinHorizon(vec3 start, vec3 towardsEye, float horizonCosine) {
   return normalize(inside * towardsEye + sqrt(max(1.0f - inside * inside, 0.0f)) * across);
 }
 
+// The clip of an open reflector: how far `point` lies beyond the plane that
+// bounds the existing part (positive: on the missing part). Zero normal: none.
+SPEC_FN vec3 clipNormal(SolverParams p) { return vec3(p.toUnit0.w, p.toUnit1.w, p.toUnit2.w); }
+
+SPEC_FN float clipExcess(SolverParams p, vec3 point) {
+  return dot(clipNormal(p), point - vec3(p.origin)) - p.clipOffset;
+}
+
+// Where to start on the existing part of an open reflector: the projection A
+// of V when A exists (near V the mirror is almost a plane, with one reflection
+// close to A), else `start` turned about O towards -n until its point lies a
+// quarter of the way from the rim to the far pole (approximately, on other than
+// a sphere about O).
+SPEC_FN vec3 startWithinClip(SolverParams p, vec3 start, float radius, vec3 projection, vec3 towardsVertex) {
+  if (clipExcess(p, projection) <= 0.0f) return towardsVertex;
+  vec3 n = clipNormal(p);
+  float rim = clamp(p.clipOffset / radius, -1.0f, 1.0f);
+  float inside = rim - 0.25f * (1.0f + rim);
+  vec3 across = safeNormalize(start - dot(start, n) * n);
+  if (dot(across, across) == 0.0f) across = tangentBasis(n).t1;
+  return normalize(inside * n + sqrt(max(1.0f - inside * inside, 0.0f)) * across);
+}
+
 SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
   vec3 magnitude = abs(vertex);
   if (!isFinite3(vertex) || max(magnitude.x, max(magnitude.y, magnitude.z)) > SPEC_SOLVER_MAX_COORDINATE)
@@ -81,7 +104,26 @@ SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARA
     // Finite differences must resolve the sharpest feature: the kink of |PV|
     // (or |EP|) over a width of about the height of V (or E).
     float feature = min(height, eyeHeight) / atVertex.radius;
+    // An open reflector: a start on the missing part would converge to a
+    // stationary point there (on a closed concave mirror it often does), and a
+    // solve that still ends there is tried again from the existing part (from
+    // startWithinClip, then from the far pole -n), since a concave mirror can
+    // have several reflections.
+    bool clipped = dot(clipNormal(p), clipNormal(p)) > 0.0f;
+    vec3 insideStart = start;
+    if (clipped) {
+      float startRadius = evaluateSurface(p, start SPEC_REFLECTOR_ARG).radius;
+      insideStart = startWithinClip(p, start, startRadius, projection, towardsVertex);
+      if (clipExcess(p, origin + startRadius * start) > 0.0f) start = insideStart;
+    }
     state = solveRobust(p, vertex, start, feature SPEC_REFLECTOR_ARG);
+    for (uint retry = 0u; retry < 2u && clipped && clipExcess(p, state.best.point) > 0.0f; ++retry) {
+      vec3 again = retry == 0u ? insideStart : -clipNormal(p);
+      if (again == start) continue;
+      uint spent = state.iterations;
+      state = solveRobust(p, vertex, again, feature SPEC_REFLECTOR_ARG);
+      state.iterations += spent;
+    }
   }
 
   PathSample s = state.best;
@@ -102,6 +144,8 @@ SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARA
     if (h.smallEigen * h.largeEigen <= 0.0f || small < SPEC_SOLVER_UNSTABLE_RATIO * large)
       status = SPEC_SOLVER_UNSTABLE;
   }
+  // The same accuracy decides whether P lies on the part of the surface that exists.
+  if (clipExcess(p, s.point) > slack * s.radius) status = SPEC_SOLVER_NO_REFLECTION;
   return makeResult(s.point, pathToVertex, state.iterations, status);
 }
 

@@ -9,7 +9,8 @@ SPEC_SHARED_BEGIN
 // SolverResult::status
 #define SPEC_SOLVER_CONVERGED 0u       // the last step moved P less than the tolerance in pixels
 #define SPEC_SOLVER_MAX_ITERATIONS 1u  // ran out of iterations; P is the best estimate
-#define SPEC_SOLVER_NO_REFLECTION 2u   // E or V lies behind the tangent plane at P: nothing seen
+#define SPEC_SOLVER_NO_REFLECTION 2u   // E or V lies behind the tangent plane at P, or P lies
+                                       // on the clipped-off part: nothing seen
 #define SPEC_SOLVER_INSIDE 3u          // V is on the non-reflecting side of the surface
 #define SPEC_SOLVER_INVALID_INPUT 4u   // a non-finite vertex
 #define SPEC_SOLVER_UNSTABLE 5u        // concave mirror: P is a saddle or a near-degenerate
@@ -35,11 +36,14 @@ struct SolverParams {
   vec4 eye;         // xyz: E (world); w: pixels per radian at the eye (the stop rule's scale)
   vec4 origin;      // xyz: O, centre of the star-shaped parameterisation; w: tolerance in pixels
   vec4 shape;       // xyz: ellipsoid / sphere centre; w: sphere radius
-  vec4 toUnit0;     // rows of M = diag(1/radii) * axes^T: M (x - centre) maps the
-  vec4 toUnit1;     // ellipsoid onto the unit sphere (w unused)
-  vec4 toUnit2;
+  vec4 toUnit0;     // xyz: rows of M = diag(1/radii) * axes^T: M (x - centre) maps the
+  vec4 toUnit1;     // ellipsoid onto the unit sphere; w of the three rows: the clip's
+  vec4 toUnit2;     // unit normal n (zero: no clip), see clipOffset
   uvec4 kinds;      // x: SPEC_SOLVER_*, y: SPEC_REFLECTOR_*, z: SPEC_MIRROR_*, w: max iterations
-  uvec4 counts;     // x: vertex count; y: first vertex of this dispatch; zw unused
+  uvec2 counts;     // x: vertex count; y: first vertex of this dispatch
+  float clipOffset; // an open reflector (a bowl) is the part n . (P - O) <= clipOffset of
+                    // its closed surface; a P beyond it is no reflection
+  uint reserved;
 };
 
 // One per scene vertex, std430 (32 bytes).

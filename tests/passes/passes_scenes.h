@@ -29,7 +29,8 @@ TestScene teapotScene();
 // (turned towards the mirror) only the reflection shows (paper figure 9).
 TestScene hiddenBackScene();
 // A concave hemispherical bowl (open mesh, inner face reflecting, solved as the
-// inside of its sphere) with a small sphere near its bottom (near zone) and a
+// inside of its sphere clipped to the mesh's bounds, reflectorSetup's clip)
+// with a small sphere near its bottom (near zone) and a
 // box beyond its centre of curvature (far zone) (paper section 4.4, figure 11).
 TestScene bowlScene();
 // Two mirror spheres side by side with a box between them: each reflector gets

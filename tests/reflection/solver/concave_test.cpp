@@ -5,10 +5,12 @@
 // of curvature in the far zone. Near and far converge to reflections that obey
 // the law of reflection; around the caustic the solver says so (unstable, or
 // not converged) instead of returning a silently wrong point.
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "engine/base/error.h"
 #include "reflection/solver/cpu_solver.h"
 #include "reflection/solver/reflector_model.h"
 
@@ -83,6 +85,70 @@ TEST(ConcaveReflector, MiddleZoneIsFlaggedNotSilentlyWrong) {
   EXPECT_GT(z.unstable + z.notConverged, 200u);
   EXPECT_GT(z.unstable, 50u);
   EXPECT_LT(z.worstLaw, 1e-3);
+}
+
+// An open bowl: the lower half (y <= 0) of the unit sphere, E above it.
+const glm::vec3 kBowlEye(0.0f, 0.3f, 0.4f);
+
+gpu_shared::SolverParams bowlParams(const glm::vec4& clip) {
+  auto model =
+      reflection::analyticReflector(reflection::Ellipsoid{}, glm::vec3(0.0f), reflection::MirrorSide::Inside);
+  model.clip = clip;
+  return reflection::makeSolverParams(model, reflection::SolverView{kBowlEye, 600.0f}, reflection::SolverOptions{},
+                                      1);
+}
+
+double bowlLawResidual(const glm::vec3& point, const glm::vec3& vertex) {
+  const glm::dvec3 p(point);
+  const glm::dvec3 bisector =
+      glm::normalize(glm::normalize(glm::dvec3(kBowlEye) - p) + glm::normalize(glm::dvec3(vertex) - p));
+  return glm::length(glm::cross(bisector, -glm::normalize(p)));
+}
+
+TEST(OpenReflector, ClipFollowsTheMeshBounds) {
+  const reflection::Ellipsoid sphere{};  // unit sphere at the origin
+  EXPECT_EQ(reflection::clipToBounds(sphere, glm::vec3(0.0f), glm::vec3(-1.0f), glm::vec3(1.0f)), glm::vec4(0.0f));
+  EXPECT_EQ(reflection::clipToBounds(sphere, glm::vec3(0.0f), glm::vec3(-1.0f), glm::vec3(1.0f, 0.0f, 1.0f)),
+            glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+  // Seen from an O off the centre, the offset is measured from O.
+  EXPECT_EQ(reflection::clipToBounds(sphere, glm::vec3(0.0f, 0.0f, 0.25f), glm::vec3(-1.0f, -1.0f, -0.5f),
+                                     glm::vec3(1.0f)),
+            glm::vec4(0.0f, 0.0f, -1.0f, 0.75f));
+}
+
+TEST(OpenReflector, ABadClipIsRefused) {
+  EXPECT_THROW(bowlParams(glm::vec4(0.0f, 2.0f, 0.0f, 0.0f)), Error);
+  EXPECT_THROW(bowlParams(glm::vec4(0.0f, 1.0f, 0.0f, NAN)), Error);
+}
+
+TEST(OpenReflector, ReflectionsLieOnTheExistingPart) {
+  const gpu_shared::SolverParams params = bowlParams(glm::vec4(0.0f, 1.0f, 0.0f, 0.0f));
+  std::mt19937 random(4);
+  std::uniform_real_distribution<float> offset(-0.5f, 0.5f);
+  size_t converged = 0;
+  double worstLaw = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const glm::vec3 v(offset(random), -0.45f + offset(random) * 0.8f, offset(random));
+    const gpu_shared::SolverResult r = reflection::solveVertexOnCpu(params, v);
+    if (r.status == SPEC_SOLVER_NO_REFLECTION || r.status == SPEC_SOLVER_INSIDE) continue;
+    EXPECT_LE(r.pointLength.y, 1e-3f) << "vertex " << v.x << "," << v.y << "," << v.z;
+    if (r.status == SPEC_SOLVER_CONVERGED) {
+      ++converged;
+      worstLaw = std::max(worstLaw, bowlLawResidual(glm::vec3(r.pointLength), v));
+    }
+  }
+  // Measured 1735 of the 1980 inside the sphere (62 unstable, 73 with every
+  // stationary point on the missing half but 6); 1383 without the retries.
+  EXPECT_GT(converged, 1650u);
+  EXPECT_LT(worstLaw, 1e-3);
+}
+
+TEST(OpenReflector, AVertexSeenOnlyInTheMissingPartHasNoReflection) {
+  // Every stationary point of E and V lies on the great circle in the plane
+  // through O, E and V (here x = 0); only the cap x >= 0.5 exists.
+  const gpu_shared::SolverParams params = bowlParams(glm::vec4(-1.0f, 0.0f, 0.0f, -0.5f));
+  for (const glm::vec3 v : {glm::vec3(0.0f, -0.6f, -0.2f), glm::vec3(0.0f, 0.2f, -0.5f), glm::vec3(0.0f, -0.1f, 0.7f)})
+    EXPECT_EQ(reflection::solveVertexOnCpu(params, v).status, SPEC_SOLVER_NO_REFLECTION);
 }
 
 }  // namespace

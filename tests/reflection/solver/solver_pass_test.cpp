@@ -94,27 +94,47 @@ TEST_F(SolverPassTest, GpuAgreesWithCpuOnCubeMap) {
   reflection::destroyReflectorCubeMap(device(), gpuCube);
 }
 
-TEST_F(SolverPassTest, GpuAgreesWithCpuOnConcaveMirror) {
-  // The inside of a unit sphere, seen from inside (see concave_test.cpp).
-  const auto model =
-      reflection::analyticReflector(reflection::Ellipsoid{}, glm::vec3(0.0f), reflection::MirrorSide::Inside);
-  const auto params = reflection::makeSolverParams(model, reflection::SolverView{glm::vec3(-0.5f, -0.5f, 0.0f), 600.0f},
-                                                   reflection::SolverOptions{}, 5000);
+// The inside of a unit sphere, seen from inside (see concave_test.cpp): the
+// same statuses for 99% of the vertices, positions within 1e-4 where both
+// converged; returns the CPU's count of `countedStatus`.
+size_t expectConcaveAgreement(const gpu::Context& context, VkCommandPool pool, const reflection::SolverPass& pass,
+                              const reflection::ReflectorModel& model, const glm::vec3& eye, uint32_t countedStatus) {
+  const auto params =
+      reflection::makeSolverParams(model, reflection::SolverView{eye, 600.0f}, reflection::SolverOptions{}, 5000);
   std::vector<glm::vec4> cloud;
   for (const glm::vec4& v : shellCloud(reflection::Ellipsoid{}, 5000, 0.0f, 0.95f, 53)) cloud.push_back(v);
   const auto cpu = reflection::solveOnCpu(params, cloud);
-  const auto gpu = reflection::solveOnGpu(ctx(), commandPool(), pass_, params, cloud);
-  size_t sameStatus = 0, far = 0, unstable = 0;
+  const auto gpu = reflection::solveOnGpu(context, pool, pass, params, cloud);
+  size_t sameStatus = 0, far = 0, counted = 0;
   for (size_t i = 0; i < cloud.size(); ++i) {
     if (cpu[i].status == gpu.results[i].status) sameStatus++;
-    if (cpu[i].status == SPEC_SOLVER_UNSTABLE) unstable++;
+    if (cpu[i].status == countedStatus) counted++;
     if (cpu[i].status == SPEC_SOLVER_CONVERGED && gpu.results[i].status == SPEC_SOLVER_CONVERGED &&
         glm::length(glm::vec3(cpu[i].pointLength) - glm::vec3(gpu.results[i].pointLength)) > 1e-4f)
       far++;
   }
   EXPECT_GE(double(sameStatus), 0.99 * double(cloud.size()));
-  EXPECT_GT(unstable, 0u);
   EXPECT_LE(far, cloud.size() / 1000);
+  return counted;
+}
+
+TEST_F(SolverPassTest, GpuAgreesWithCpuOnConcaveMirror) {
+  const auto model =
+      reflection::analyticReflector(reflection::Ellipsoid{}, glm::vec3(0.0f), reflection::MirrorSide::Inside);
+  EXPECT_GT(expectConcaveAgreement(ctx(), commandPool(), pass_, model, glm::vec3(-0.5f, -0.5f, 0.0f),
+                                   SPEC_SOLVER_UNSTABLE),
+            0u);
+}
+
+TEST_F(SolverPassTest, GpuAgreesWithCpuOnOpenBowl) {
+  // The lower half of the sphere, E above it: the vertices seen only in the
+  // missing half have no reflection on both sides.
+  auto model =
+      reflection::analyticReflector(reflection::Ellipsoid{}, glm::vec3(0.0f), reflection::MirrorSide::Inside);
+  model.clip = glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
+  EXPECT_GT(expectConcaveAgreement(ctx(), commandPool(), pass_, model, glm::vec3(0.0f, 0.3f, 0.4f),
+                                   SPEC_SOLVER_NO_REFLECTION),
+            0u);
 }
 
 TEST_F(SolverPassTest, NonFiniteVerticesAreInvalidOnTheGpu) {
