@@ -128,4 +128,21 @@ ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::ve
   return plan;
 }
 
+bool boxMayReachLayer(const glm::mat4& worldToClip, glm::vec3 lo, glm::vec3 hi) {
+  // Relative to |w|: far above the float rounding of the GPU's own transform.
+  constexpr float kMargin = 1.0e-4f;
+  std::array<bool, 6> allOutside{true, true, true, true, true, true};
+  for (const glm::vec3& corner : corners(lo, hi)) {
+    const glm::vec4 c = worldToClip * glm::vec4(corner, 1.0f);
+    const float slack = kMargin * (std::abs(c.w) + 1.0f);
+    allOutside[0] = allOutside[0] && c.x < -c.w - slack;
+    allOutside[1] = allOutside[1] && c.x > c.w + slack;
+    allOutside[2] = allOutside[2] && c.y < -c.w - slack;
+    allOutside[3] = allOutside[3] && c.y > c.w + slack;
+    allOutside[4] = allOutside[4] && c.z < -slack;
+    allOutside[5] = allOutside[5] && c.z > c.w + slack;
+  }
+  return std::none_of(allOutside.begin(), allOutside.end(), [](bool outside) { return outside; });
+}
+
 }  // namespace spec::render

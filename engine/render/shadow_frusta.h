@@ -39,4 +39,11 @@ struct ShadowPlan {
 ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::vec3 boundsMin,
                        glm::vec3 boundsMax, const ShadowSettings& settings);
 
+// False only when nothing inside the world box [lo, hi] can be drawn into the
+// layer with clip matrix `worldToClip` (no depth clamp): all eight corners lie
+// outside one of the clip planes -w <= x, y <= w, 0 <= z <= w. Each plane is
+// linear in the world point, so this holds behind the eye (w < 0) as well. A
+// box that touches a plane to within rounding is kept.
+bool boxMayReachLayer(const glm::mat4& worldToClip, glm::vec3 lo, glm::vec3 hi);
+
 }  // namespace spec::render

@@ -172,6 +172,10 @@ void recordShadowPass(VkCommandBuffer cmd, const ShadowPass& pass, const GpuScen
       for (uint32_t i = 0; i < scene.instanceData.size(); ++i) {
         const MeshRange& mesh = scene.meshes[scene.instanceData[i].mesh];
         if (mesh.indexCount == 0) continue;
+        // Vertex work of instances outside this layer (a point light's six
+        // faces each see a part of the scene) is skipped.
+        const WorldBounds& bounds = scene.instanceBounds[i];
+        if (!boxMayReachLayer(pass.plan.layers[layer], bounds.lo, bounds.hi)) continue;
         vkCmdDrawIndexed(cmd, mesh.indexCount, 1, mesh.firstIndex, 0, i);
       }
     }

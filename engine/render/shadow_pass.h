@@ -48,7 +48,8 @@ ShadowPass createShadowPass(const gpu::Context& ctx, VkCommandPool pool, const G
                             const ShadowSettings& settings);
 void destroyShadowPass(VkDevice device, ShadowPass& pass);
 
-// Draws every layer. The depth image is discarded first (its previous use must
+// Draws every layer, each with the instances whose world bounds may reach it
+// (boxMayReachLayer). The depth image is discarded first (its previous use must
 // have been the forward pass's fragment reads, or nothing) and left ready for
 // fragment-shader sampling. Needed once per GpuScene (see RendererOptions).
 void recordShadowPass(VkCommandBuffer cmd, const ShadowPass& pass, const GpuScene& scene);
