@@ -2,6 +2,7 @@ add_library(specular_scene
   camera.cpp
   mesh_tools.cpp
   procedural.cpp
+  scene_builder.cpp
   procedural_teapot.cpp
   builtin_scene.cpp
   scene_stats.cpp

@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/scene/procedural.h"
+#include "engine/scene/scene_builder.h"
 
 namespace spec::scene {
 
@@ -19,31 +20,6 @@ constexpr uint32_t kTeapotTessellation = 24;
 // there, at the height of its own centre.
 constexpr float kContactHeight = 0.9f * kTeapotScale;
 constexpr float kBodyRadius = 2.0f * kTeapotScale;
-
-uint32_t addMesh(Scene& scene, Mesh mesh, const std::string& name) {
-  mesh.name = name;
-  scene.meshes.push_back(std::move(mesh));
-  return uint32_t(scene.meshes.size() - 1);
-}
-
-uint32_t addMaterial(Scene& scene, const std::string& name, glm::vec3 color, float metallic,
-                     float roughness) {
-  Material material;
-  material.name = name;
-  material.baseColorFactor = glm::vec4(color, 1.0f);
-  material.metallic = metallic;
-  material.roughness = roughness;
-  scene.materials.push_back(material);
-  return uint32_t(scene.materials.size() - 1);
-}
-
-Instance& addInstance(Scene& scene, const std::string& name, uint32_t mesh, uint32_t material,
-                      const glm::mat4& transform) {
-  scene.instances.push_back({name, mesh, material, transform, std::nullopt});
-  return scene.instances.back();
-}
-
-glm::mat4 translate(glm::vec3 t) { return glm::translate(glm::mat4(1.0f), t); }
 
 Camera camera(const std::string& name, glm::vec3 eye, glm::vec3 target, float yfov) {
   Camera c;
@@ -77,11 +53,11 @@ void addRoom(Scene& scene) {
   // Walls are the floor plane turned up: +Y onto +Z, +X or -X; open at the front and top.
   addInstance(scene, "floor", plane, floor, glm::mat4(1.0f));
   addInstance(scene, "back wall", plane, back,
-              glm::rotate(translate({0, 3, -3}), quarter, X));
+              glm::rotate(translation({0, 3, -3}), quarter, X));
   addInstance(scene, "left wall", plane, left,
-              glm::rotate(translate({-3, 3, 0}), -quarter, Z));
+              glm::rotate(translation({-3, 3, 0}), -quarter, Z));
   addInstance(scene, "right wall", plane, right,
-              glm::rotate(translate({3, 3, 0}), quarter, Z));
+              glm::rotate(translation({3, 3, 0}), quarter, Z));
 }
 
 void addTable(Scene& scene) {
@@ -90,18 +66,18 @@ void addTable(Scene& scene) {
   const uint32_t top = addMesh(scene, makeBox({0.8f, 0.5f * topThickness, 0.5f}, 32), "table top");
   const float legHeight = kTableHeight - topThickness;
   const uint32_t leg = addMesh(scene, makeBox({legHalf, 0.5f * legHeight, legHalf}), "table leg");
-  addInstance(scene, "table top", top, wood, translate({0, kTableHeight - 0.5f * topThickness, 0}));
+  addInstance(scene, "table top", top, wood, translation({0, kTableHeight - 0.5f * topThickness, 0}));
   for (int i = 0; i < 4; ++i) {
     const float x = (i & 1) ? 0.72f : -0.72f, z = (i & 2) ? 0.42f : -0.42f;
     addInstance(scene, "table leg " + std::to_string(i), leg, wood,
-                translate({x, 0.5f * legHeight, z}));
+                translation({x, 0.5f * legHeight, z}));
   }
 }
 
 void addTeapot(Scene& scene) {
   Teapot teapot = makeTeapot(kTeapotTessellation);
   const glm::mat4 place =
-      glm::scale(translate({0, kTableHeight, 0}), glm::vec3(kTeapotScale));
+      glm::scale(translation({0, kTableHeight, 0}), glm::vec3(kTeapotScale));
   const uint32_t mirror = addMaterial(scene, "mirror", glm::vec3(0.95f), 1.0f, 0.0f);
   const uint32_t steel = addMaterial(scene, "brushed steel", {0.75f, 0.75f, 0.78f}, 1.0f, 0.45f);
   const uint32_t ceramic = addMaterial(scene, "dark ceramic", {0.10f, 0.12f, 0.30f}, 0.0f, 0.5f);
@@ -126,24 +102,24 @@ void addNeighbours(Scene& scene) {
   const float touchingRadius = kContactHeight;
   const uint32_t smallSphere = addMesh(scene, makeUvSphere(touchingRadius, 48, 24), "small sphere");
   addInstance(scene, "touching sphere", smallSphere, yellow,
-              translate(builtinSceneContactPoint() + glm::vec3(0, 0, touchingRadius)));
+              translation(builtinSceneContactPoint() + glm::vec3(0, 0, touchingRadius)));
   const uint32_t cube = addMesh(scene, makeBox(glm::vec3(0.07f)), "cube");
   addInstance(scene, "red cube", cube, red,
-              glm::rotate(translate({-0.18f, kTableHeight + 0.07f, -0.36f}), 0.5f, glm::vec3(0, 1, 0)));
+              glm::rotate(translation({-0.18f, kTableHeight + 0.07f, -0.36f}), 0.5f, glm::vec3(0, 1, 0)));
   const uint32_t torus = addMesh(scene, makeTorus(0.09f, 0.03f, 64, 32), "torus");
   addInstance(scene, "blue torus", torus, blue,
-              translate({-0.42f, kTableHeight + 0.03f, 0.22f}));
+              translation({-0.42f, kTableHeight + 0.03f, 0.22f}));
   const uint32_t ball = addMesh(scene, makeUvSphere(0.1f, 64, 32), "ball");
-  addInstance(scene, "gold ball", ball, gold, translate({0.55f, kTableHeight + 0.1f, -0.15f}));
+  addInstance(scene, "gold ball", ball, gold, translation({0.55f, kTableHeight + 0.1f, -0.15f}));
   const uint32_t tallBox = addMesh(scene, makeBox({0.05f, 0.15f, 0.05f}, 8), "tall box");
-  addInstance(scene, "white pillar", tallBox, white, translate({0.30f, kTableHeight + 0.15f, -0.38f}));
+  addInstance(scene, "white pillar", tallBox, white, translation({0.30f, kTableHeight + 0.15f, -0.38f}));
 
   // On the floor.
   const uint32_t crate = addMesh(scene, makeBox({0.3f, 0.3f, 0.3f}, 8), "crate");
   addInstance(scene, "crate", crate, red,
-              glm::rotate(translate({-1.8f, 0.3f, -1.6f}), 0.3f, glm::vec3(0, 1, 0)));
+              glm::rotate(translation({-1.8f, 0.3f, -1.6f}), 0.3f, glm::vec3(0, 1, 0)));
   const uint32_t bigSphere = addMesh(scene, makeUvSphere(0.4f, 64, 32), "big sphere");
-  addInstance(scene, "big sphere", bigSphere, white, translate({1.7f, 0.4f, -1.5f}));
+  addInstance(scene, "big sphere", bigSphere, white, translation({1.7f, 0.4f, -1.5f}));
 }
 
 }  // namespace
@@ -194,10 +170,10 @@ Scene makeMirrorSphereScene(float radius, glm::vec3 center) {
   const uint32_t red = addMaterial(scene, "red", {0.8f, 0.1f, 0.1f}, 0.0f, 0.6f);
   addInstance(scene, "ground", addMesh(scene, makePlane(10.0f, 16), "ground"), ground, glm::mat4(1.0f));
   Instance& sphere = addInstance(scene, "mirror sphere", addMesh(scene, makeUvSphere(radius, 64, 32), "sphere"),
-                                 mirror, translate(center));
+                                 mirror, translation(center));
   sphere.reflector = Reflector{ReflectorShape::Sphere, center};
   addInstance(scene, "red box", addMesh(scene, makeBox(glm::vec3(0.4f)), "box"), red,
-              translate({center.x + radius + 1.0f, 0.4f, center.z - 0.5f}));
+              translation({center.x + radius + 1.0f, 0.4f, center.z - 0.5f}));
   scene.lights.push_back(pointLight("lamp", center + glm::vec3(2, 3, 2), glm::vec3(1.0f), 20.0f));
   Light sun;
   sun.name = "sun";

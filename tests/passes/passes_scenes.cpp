@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/scene/procedural.h"
+#include "engine/scene/scene_builder.h"
 
 namespace spec::passes_test {
 
@@ -16,27 +17,8 @@ using scene::Material;
 using scene::Mesh;
 using scene::Scene;
 
-uint32_t addMaterial(Scene& s, glm::vec3 color, float metallic, float roughness) {
-  Material m;
-  m.baseColorFactor = glm::vec4(color, 1.0f);
-  m.metallic = metallic;
-  m.roughness = roughness;
-  s.materials.push_back(m);
-  return uint32_t(s.materials.size() - 1);
-}
-
-Instance& add(Scene& s, const std::string& name, Mesh mesh, uint32_t material,
-              const glm::mat4& transform) {
-  mesh.name = name;
-  s.meshes.push_back(std::move(mesh));
-  Instance instance;
-  instance.name = name;
-  instance.mesh = uint32_t(s.meshes.size() - 1);
-  instance.material = material;
-  instance.transform = transform;
-  s.instances.push_back(instance);
-  return s.instances.back();
-}
+using scene::addMaterial;
+using scene::addMeshInstance;
 
 glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
 
@@ -46,7 +28,7 @@ glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
 // measure its tessellation rather than the method.
 Scene baseScene() {
   Scene s;
-  add(s, "floor", scene::makePlane(12.0f, 96), addMaterial(s, glm::vec3(0.6f), 0.0f, 0.9f),
+  addMeshInstance(s, "floor", scene::makePlane(12.0f, 96), addMaterial(s, glm::vec3(0.6f), 0.0f, 0.9f),
       glm::mat4(1.0f));
   scene::Light lamp;
   lamp.name = "lamp";
@@ -105,14 +87,14 @@ TestScene contactScene() {
   TestScene t{"contact", baseScene(), {}, {}};
   Scene& s = t.scene;
   const glm::vec3 center(0.0f, 1.5f, 0.0f);
-  Instance& mirror = add(s, "mirror sphere", scene::makeUvSphere(1.0f, 96, 48), mirrorMaterial(s),
+  Instance& mirror = addMeshInstance(s, "mirror sphere", scene::makeUvSphere(1.0f, 96, 48), mirrorMaterial(s),
                          at(center));
   mirror.reflector = scene::Reflector{scene::ReflectorShape::Sphere, center};
   const glm::vec3 touching = glm::normalize(glm::vec3(0.65f, -0.25f, 0.7f));
   const float small = 0.35f;
-  add(s, "touching sphere", scene::makeUvSphere(small, 48, 24),
+  addMeshInstance(s, "touching sphere", scene::makeUvSphere(small, 48, 24),
       addMaterial(s, {0.1f, 0.3f, 0.85f}, 0.0f, 0.5f), at(center + touching * (1.0f + small)));
-  add(s, "red box", scene::makeBox(glm::vec3(0.4f)), addMaterial(s, {0.8f, 0.1f, 0.1f}, 0.0f, 0.6f),
+  addMeshInstance(s, "red box", scene::makeBox(glm::vec3(0.4f)), addMaterial(s, {0.8f, 0.1f, 0.1f}, 0.0f, 0.6f),
       at({-1.6f, 0.4f, 0.6f}));
   t.camera = lookAt(center + glm::vec3(0.4f, 1.0f, 4.2f), center);
   useDefaultSetups(t);
@@ -124,7 +106,7 @@ TestScene closeObjectsScene() {
   Scene& s = t.scene;
   const glm::vec3 radii(1.25f, 0.9f, 1.25f);
   const glm::vec3 center(0.0f, radii.y, 0.0f);  // resting on the floor
-  Instance& kettle = add(s, "kettle body", scene::makeUvSphere(1.0f, 96, 48), mirrorMaterial(s),
+  Instance& kettle = addMeshInstance(s, "kettle body", scene::makeUvSphere(1.0f, 96, 48), mirrorMaterial(s),
                          glm::scale(at(center), radii));
   kettle.reflector = scene::Reflector{scene::ReflectorShape::Ellipsoid, center};
   // Neighbours 3-8 cm from the surface along their direction from the centre.
@@ -133,11 +115,11 @@ TestScene closeObjectsScene() {
     const float r = 1.0f / std::sqrt(glm::dot(d / radii, d / radii));  // ellipsoid radius along d
     return center + d * (r + gap);
   };
-  add(s, "box", scene::makeBox(glm::vec3(0.22f)), addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
+  addMeshInstance(s, "box", scene::makeBox(glm::vec3(0.22f)), addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
       at(near({1.0f, -0.2f, 0.5f}, 0.05f + 0.22f * 1.2f)));
-  add(s, "ball", scene::makeUvSphere(0.25f, 48, 24), addMaterial(s, {0.1f, 0.7f, 0.2f}, 0.0f, 0.4f),
+  addMeshInstance(s, "ball", scene::makeUvSphere(0.25f, 48, 24), addMaterial(s, {0.1f, 0.7f, 0.2f}, 0.0f, 0.4f),
       at(near({-0.8f, 0.1f, 0.9f}, 0.03f + 0.25f)));
-  add(s, "ring", scene::makeTorus(0.28f, 0.08f, 48, 16),
+  addMeshInstance(s, "ring", scene::makeTorus(0.28f, 0.08f, 48, 16),
       addMaterial(s, {0.9f, 0.75f, 0.1f}, 0.0f, 0.5f),
       glm::rotate(at(near({0.1f, 1.0f, 0.35f}, 0.09f)), 0.3f, glm::vec3(1, 0, 0)));
   t.camera = lookAt({0.6f, 2.3f, 4.6f}, center + glm::vec3(0.0f, 0.1f, 0.0f));
@@ -151,19 +133,19 @@ TestScene teapotScene() {
   const float scale = 0.4f;  // Newell's units: body radius 2, height 3.15 -> 0.8 m, 1.26 m
   const glm::mat4 place = glm::scale(glm::mat4(1.0f), glm::vec3(scale));
   scene::Teapot teapot = scene::makeTeapot(12);
-  Instance& body = add(s, "teapot body", std::move(teapot.body), mirrorMaterial(s), place);
+  Instance& body = addMeshInstance(s, "teapot body", std::move(teapot.body), mirrorMaterial(s), place);
   body.reflector = scene::Reflector{scene::ReflectorShape::Mesh,
                                     glm::vec3(place * glm::vec4(scene::teapotBodyCenter(), 1.0f))};
   const uint32_t rough = addMaterial(s, glm::vec3(0.3f), 0.0f, 0.5f);
-  add(s, "teapot spout", std::move(teapot.spout), rough, place);
-  add(s, "teapot handle", std::move(teapot.handle), rough, place);
-  add(s, "teapot knob", std::move(teapot.knob), rough, place);
+  addMeshInstance(s, "teapot spout", std::move(teapot.spout), rough, place);
+  addMeshInstance(s, "teapot handle", std::move(teapot.handle), rough, place);
+  addMeshInstance(s, "teapot knob", std::move(teapot.knob), rough, place);
   // A ball resting on the floor against the body's widest part (radius 0.8 m
   // at about 0.5 m height), and a box a few centimetres from it.
   const float ball = 0.22f;
-  add(s, "ball", scene::makeUvSphere(ball, 48, 24), addMaterial(s, {0.1f, 0.7f, 0.2f}, 0.0f, 0.4f),
+  addMeshInstance(s, "ball", scene::makeUvSphere(ball, 48, 24), addMaterial(s, {0.1f, 0.7f, 0.2f}, 0.0f, 0.4f),
       at({-0.25f, ball, 0.8f + ball - 0.02f}));
-  add(s, "box", scene::makeBox(glm::vec3(0.18f)), addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
+  addMeshInstance(s, "box", scene::makeBox(glm::vec3(0.18f)), addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
       at({0.55f, 0.18f, 0.85f}));
   t.camera = lookAt({0.3f, 1.6f, 3.6f}, {0.0f, 0.5f, 0.0f});
   t.reflectors = reflection::defaultReflectorSetups(t.scene, 256);
@@ -174,15 +156,15 @@ TestScene hiddenBackScene() {
   TestScene t{"hidden_back", baseScene(), {}, {}};
   Scene& s = t.scene;
   const glm::vec3 center(0.0f, 1.2f, 0.0f);
-  Instance& mirror = add(s, "mirror sphere", scene::makeUvSphere(1.0f, 96, 48), mirrorMaterial(s),
+  Instance& mirror = addMeshInstance(s, "mirror sphere", scene::makeUvSphere(1.0f, 96, 48), mirrorMaterial(s),
                          at(center));
   mirror.reflector = scene::Reflector{scene::ReflectorShape::Sphere, center};
   const glm::vec3 boxCenter = center + glm::vec3(0.75f, -0.55f, 1.5f);
   const glm::vec3 half(0.3f, 0.3f, 0.2f);
-  add(s, "green box", scene::makeBox(half), addMaterial(s, {0.1f, 0.7f, 0.2f}, 0.0f, 0.6f),
+  addMeshInstance(s, "green box", scene::makeBox(half), addMaterial(s, {0.1f, 0.7f, 0.2f}, 0.0f, 0.6f),
       at(boxCenter));
   // A thin red plate on the box's face towards the mirror (-Z).
-  add(s, "red back", scene::makeBox({half.x, half.y, 0.02f}),
+  addMeshInstance(s, "red back", scene::makeBox({half.x, half.y, 0.02f}),
       addMaterial(s, {0.9f, 0.05f, 0.05f}, 0.0f, 0.6f),
       at(boxCenter - glm::vec3(0.0f, 0.0f, half.z + 0.02f)));
   t.camera = lookAt(center + glm::vec3(-0.4f, 2.2f, 4.6f), center + glm::vec3(0.3f, -0.2f, 0.4f));
@@ -195,11 +177,11 @@ TestScene bowlScene() {
   Scene& s = t.scene;
   const float radius = 1.5f;
   const glm::vec3 center(0.0f, radius, 0.0f);  // the bowl's bottom rests on the floor
-  Instance& bowl = add(s, "bowl", makeBowl(radius, 128, 64), mirrorMaterial(s), at(center));
+  Instance& bowl = addMeshInstance(s, "bowl", makeBowl(radius, 128, 64), mirrorMaterial(s), at(center));
   bowl.reflector = scene::Reflector{scene::ReflectorShape::Mesh, center};
-  add(s, "near ball", scene::makeUvSphere(0.2f, 48, 24),
+  addMeshInstance(s, "near ball", scene::makeUvSphere(0.2f, 48, 24),
       addMaterial(s, {0.1f, 0.3f, 0.9f}, 0.0f, 0.5f), at({0.35f, 0.38f, -0.1f}));
-  add(s, "far box", scene::makeBox(glm::vec3(0.22f)),
+  addMeshInstance(s, "far box", scene::makeBox(glm::vec3(0.22f)),
       addMaterial(s, {0.9f, 0.5f, 0.1f}, 0.0f, 0.6f), at({0.0f, 2.15f, -0.8f}));
   t.camera = lookAt({0.0f, 2.55f, 0.95f}, {0.0f, 0.5f, -0.2f}, 60.0f);
   const reflection::ReflectorSurface surface = reflection::findReflectors(s).at(0);
@@ -218,11 +200,11 @@ TestScene twoMirrorsScene() {
   const uint32_t mirror = mirrorMaterial(s);
   for (float x : {-1.15f, 1.15f}) {
     const glm::vec3 center(x, 1.0f, 0.0f);
-    Instance& sphere = add(s, x < 0.0f ? "left mirror" : "right mirror",
+    Instance& sphere = addMeshInstance(s, x < 0.0f ? "left mirror" : "right mirror",
                            scene::makeUvSphere(0.9f, 96, 48), mirror, at(center));
     sphere.reflector = scene::Reflector{scene::ReflectorShape::Sphere, center};
   }
-  add(s, "box", scene::makeBox(glm::vec3(0.25f)), addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
+  addMeshInstance(s, "box", scene::makeBox(glm::vec3(0.25f)), addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
       at({0.0f, 0.25f, 0.9f}));
   t.camera = lookAt({0.0f, 1.9f, 5.2f}, {0.0f, 0.9f, 0.0f});
   useDefaultSetups(t);
