@@ -53,34 +53,13 @@ glm::vec4 fetchSeamless(const ReflectorCubeMap& cube, uint32_t face, int x, int 
   return cube.texel(c.face, uint32_t(nx), uint32_t(ny));
 }
 
-void checkFaceSize(uint32_t faceSize) {
+
+}  // namespace
+
+void checkCubeFaceSize(uint32_t faceSize) {
   if (faceSize < 2 || faceSize > 4096)
     fail("cube map", "face size " + std::to_string(faceSize) + " is outside 2..4096");
 }
-
-// Fills every texel from f(direction) -> (r, grad r).
-template <typename Evaluate>
-ReflectorCubeMap fillCubeMap(uint32_t faceSize, const glm::vec3& origin, Evaluate evaluate) {
-  checkFaceSize(faceSize);
-  ReflectorCubeMap cube;
-  cube.faceSize = faceSize;
-  cube.origin = origin;
-  cube.texels.resize(size_t(6) * faceSize * faceSize * 4);
-  for (uint32_t face = 0; face < 6; ++face) {
-    for (uint32_t y = 0; y < faceSize; ++y) {
-      for (uint32_t x = 0; x < faceSize; ++x) {
-        const glm::vec3 d = glm::normalize(
-            cubeFaceDirection(face, (float(x) + 0.5f) / float(faceSize), (float(y) + 0.5f) / float(faceSize)));
-        const glm::vec4 value = evaluate(d);
-        const size_t i = ((size_t(face) * faceSize + y) * faceSize + x) * 4;
-        for (int c = 0; c < 4; ++c) cube.texels[i + c] = value[c];
-      }
-    }
-  }
-  return cube;
-}
-
-}  // namespace
 
 glm::vec3 cubeFaceDirection(uint32_t face, float s, float t) {
   const float sc = 2.0f * s - 1.0f;

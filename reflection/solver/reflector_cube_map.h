@@ -29,6 +29,33 @@ struct ReflectorCubeMap {
 // The (unnormalised) direction through face coordinates (s, t) in [0, 1] of `face`.
 glm::vec3 cubeFaceDirection(uint32_t face, float s, float t);
 
+// Throws spec::Error for a face size outside 2..4096.
+void checkCubeFaceSize(uint32_t faceSize);
+
+// A cube map of `faceSize` around `origin` with every texel filled from
+// evaluate(unit direction at the texel centre) -> (r, grad r): the one texel
+// loop that every builder (analytic, revolution, mesh) shares.
+template <typename Evaluate>
+ReflectorCubeMap fillCubeMap(uint32_t faceSize, const glm::vec3& origin, Evaluate evaluate) {
+  checkCubeFaceSize(faceSize);
+  ReflectorCubeMap cube;
+  cube.faceSize = faceSize;
+  cube.origin = origin;
+  cube.texels.resize(size_t(6) * faceSize * faceSize * 4);
+  for (uint32_t face = 0; face < 6; ++face) {
+    for (uint32_t y = 0; y < faceSize; ++y) {
+      for (uint32_t x = 0; x < faceSize; ++x) {
+        const glm::vec3 d = glm::normalize(
+            cubeFaceDirection(face, (float(x) + 0.5f) / float(faceSize), (float(y) + 0.5f) / float(faceSize)));
+        const glm::vec4 value = evaluate(d);
+        const size_t i = ((size_t(face) * faceSize + y) * faceSize + x) * 4;
+        for (int c = 0; c < 4; ++c) cube.texels[i + c] = value[c];
+      }
+    }
+  }
+  return cube;
+}
+
 // Bilinear sample at direction d (need not be unit), seamless across faces as
 // Vulkan's cube sampling: a tap beyond a face edge reads the adjacent face.
 glm::vec4 sampleCubeMap(const ReflectorCubeMap& cube, const glm::vec3& d);

@@ -89,36 +89,20 @@ ReflectorCubeMap buildCubeMapFromMesh(const scene::Scene& scene, uint32_t instan
   rtcReleaseGeometry(geometry);
   rtcCommitScene(rtScene);
 
-  ReflectorCubeMap cube;
-  if (faceSize < 2 || faceSize > 4096) fail("cube map", "face size " + std::to_string(faceSize) + " is outside 2..4096");
-  cube.faceSize = faceSize;
-  cube.origin = origin;
-  cube.texels.resize(size_t(6) * faceSize * faceSize * 4);
-  for (uint32_t face = 0; face < 6; ++face) {
-    for (uint32_t y = 0; y < faceSize; ++y) {
-      for (uint32_t x = 0; x < faceSize; ++x) {
-        const glm::vec3 d = glm::normalize(
-            cubeFaceDirection(face, (float(x) + 0.5f) / float(faceSize), (float(y) + 0.5f) / float(faceSize)));
-        const Hit hit = castRay(rtScene, origin, d, 0.0f);
-        if (!hit.found) fail(instance.name, "the ray from O towards " + describe(d) + " misses the mesh: O is not enclosed");
-        if (castRay(rtScene, origin, d, hit.t * (1.0f + 1e-4f) + 1e-6f).found)
-          fail(instance.name, "not star-shaped around O: the ray towards " + describe(d) + " meets the surface twice");
-        // Smooth normal from the vertex normals; the facet's where they are unusable.
-        const uint32_t* corner = &mesh.indices[3 * size_t(hit.triangle)];
-        glm::vec3 n = (1.0f - hit.u - hit.v) * normals[corner[0]] + hit.u * normals[corner[1]] + hit.v * normals[corner[2]];
-        if (!(glm::dot(n, d) > 1e-3f * glm::length(n))) n = glm::dot(hit.geometricNormal, d) > 0.0f ? hit.geometricNormal : -hit.geometricNormal;
-        n = glm::normalize(n);
-        const float nd = glm::max(glm::dot(n, d), 1e-4f);
-        const glm::vec3 gradient = -hit.t * (n - glm::dot(n, d) * d) / nd;
-        const size_t i = ((size_t(face) * faceSize + y) * faceSize + x) * 4;
-        cube.texels[i] = hit.t;
-        cube.texels[i + 1] = gradient.x;
-        cube.texels[i + 2] = gradient.y;
-        cube.texels[i + 3] = gradient.z;
-      }
-    }
-  }
-  return cube;
+  return fillCubeMap(faceSize, origin, [&](const glm::vec3& d) {
+    const Hit hit = castRay(rtScene, origin, d, 0.0f);
+    if (!hit.found) fail(instance.name, "the ray from O towards " + describe(d) + " misses the mesh: O is not enclosed");
+    if (castRay(rtScene, origin, d, hit.t * (1.0f + 1e-4f) + 1e-6f).found)
+      fail(instance.name, "not star-shaped around O: the ray towards " + describe(d) + " meets the surface twice");
+    // Smooth normal from the vertex normals; the facet's where they are unusable.
+    const uint32_t* corner = &mesh.indices[3 * size_t(hit.triangle)];
+    glm::vec3 n = (1.0f - hit.u - hit.v) * normals[corner[0]] + hit.u * normals[corner[1]] + hit.v * normals[corner[2]];
+    if (!(glm::dot(n, d) > 1e-3f * glm::length(n))) n = glm::dot(hit.geometricNormal, d) > 0.0f ? hit.geometricNormal : -hit.geometricNormal;
+    n = glm::normalize(n);
+    const float nd = glm::max(glm::dot(n, d), 1e-4f);
+    const glm::vec3 gradient = -hit.t * (n - glm::dot(n, d) * d) / nd;
+    return glm::vec4(hit.t, gradient);
+  });
 }
 
 }  // namespace spec::reflection
