@@ -124,14 +124,8 @@ ForwardPass createForwardPass(const gpu::Context& ctx, const GpuScene& scene,
       .image(SPEC_FORWARD_BINDING_SHADOW_MAP, sampled, shadows.depth.view,
              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, shadows.compareSampler)
       .update(device);
-  for (uint32_t m = 0; m < materialCount; ++m) {
-    VkDescriptorSet set = gpu::allocateDescriptorSet(device, pass.descriptorPool, pass.textureSetLayout);
-    gpu::DescriptorWriter(set)
-        .image(SPEC_FORWARD_BINDING_BASE_COLOR, sampled, baseColorView(scene, m),
-               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, scene.textureSampler)
-        .update(device);
-    pass.materialSets.push_back(set);
-  }
+  pass.materialSets = allocateBaseColorSets(device, pass.descriptorPool, pass.textureSetLayout, scene,
+                                             SPEC_FORWARD_BINDING_BASE_COLOR);
 
   const VkDescriptorSetLayout setLayouts[] = {pass.sceneSetLayout, pass.textureSetLayout};
   const VkPushConstantRange push{kBothStages, 0, sizeof(gpu_shared::FrameData)};

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/gpu/context.h"
+#include "engine/gpu/descriptors.h"
 #include "engine/gpu/image_transfer.h"
 #include "engine/gpu/sampler.h"
 
@@ -92,6 +93,21 @@ void destroyGpuScene(VkDevice device, GpuScene& scene) {
 VkImageView baseColorView(const GpuScene& scene, uint32_t material) {
   const int32_t texture = scene.materialData.at(material).baseColorTexture;
   return texture >= 0 ? scene.textures[size_t(texture)].view : scene.white.view;
+}
+
+std::vector<VkDescriptorSet> allocateBaseColorSets(VkDevice device, VkDescriptorPool pool,
+                                                   VkDescriptorSetLayout layout, const GpuScene& scene,
+                                                   uint32_t binding) {
+  std::vector<VkDescriptorSet> sets;
+  for (uint32_t m = 0; m < uint32_t(scene.materialData.size()); ++m) {
+    VkDescriptorSet set = gpu::allocateDescriptorSet(device, pool, layout);
+    gpu::DescriptorWriter(set)
+        .image(binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, baseColorView(scene, m),
+               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, scene.textureSampler)
+        .update(device);
+    sets.push_back(set);
+  }
+  return sets;
 }
 
 }  // namespace spec::render

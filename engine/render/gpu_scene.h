@@ -75,4 +75,11 @@ void destroyGpuScene(VkDevice device, GpuScene& scene);
 // The base colour texture view a material samples (`white` when it has none).
 VkImageView baseColorView(const GpuScene& scene, uint32_t material);
 
+// One descriptor set per material from `pool`, each with the material's base
+// colour view and the scene's texture sampler at `binding` (a combined image
+// sampler of `layout`), in material order.
+std::vector<VkDescriptorSet> allocateBaseColorSets(VkDevice device, VkDescriptorPool pool,
+                                                   VkDescriptorSetLayout layout, const GpuScene& scene,
+                                                   uint32_t binding);
+
 }  // namespace spec::render

@@ -94,14 +94,8 @@ EnvMapReflections createEnvMapReflections(const gpu::Context& ctx, VkCommandPool
   const VkDescriptorPoolSize sizes[] = {{kStorage, 4 * std::max(count, 1u)},
                                         {kSampled, 2 * count + materials + 1}};
   result.pool = gpu::createDescriptorPool(device, count + materials + 1, sizes);
-  for (uint32_t m = 0; m < materials; ++m) {
-    VkDescriptorSet set = gpu::allocateDescriptorSet(device, result.pool, result.textureSetLayout);
-    gpu::DescriptorWriter(set)
-        .image(SPEC_REFLECT_BINDING_BASE_COLOR, kSampled, render::baseColorView(scene, m),
-               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, scene.textureSampler)
-        .update(device);
-    result.materialSets.push_back(set);
-  }
+  result.materialSets = render::allocateBaseColorSets(device, result.pool, result.textureSetLayout, scene,
+                                                      SPEC_REFLECT_BINDING_BASE_COLOR);
 
   for (ReflectorSetup& setup : reflectors) {
     if (setup.surface.instance >= scene.instanceData.size())

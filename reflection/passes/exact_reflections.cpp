@@ -179,14 +179,8 @@ ExactReflections createExactReflections(const gpu::Context& ctx, VkCommandPool p
   const VkDescriptorPoolSize sizes[] = {{kStorage, 14 * std::max(count, 1u)},
                                         {kSampled, 4 * count + materials + 1}};
   r.descriptorPool = gpu::createDescriptorPool(device, 2 * count + materials + 1, sizes);
-  for (uint32_t m = 0; m < materials; ++m) {
-    VkDescriptorSet set = gpu::allocateDescriptorSet(device, r.descriptorPool, r.textureSetLayout);
-    gpu::DescriptorWriter(set)
-        .image(SPEC_REFLECT_BINDING_BASE_COLOR, kSampled, render::baseColorView(gpuScene, m),
-               kReadOnly, gpuScene.textureSampler)
-        .update(device);
-    r.materialSets.push_back(set);
-  }
+  r.materialSets = render::allocateBaseColorSets(device, r.descriptorPool, r.textureSetLayout, gpuScene,
+                                                 SPEC_REFLECT_BINDING_BASE_COLOR);
 
   for (ReflectorSetup& setup : reflectors) {
     const uint32_t instance = setup.surface.instance;
