@@ -15,7 +15,8 @@
 // surface, so overlapping front faces do not add twice.
 // Cost: the capture runs every frame (the scene may move), six full renders of
 // the scene (shadow maps included) at the face size per on-screen reflector;
-// FACTS.md measured six 128^2 faces at about 1.7x one 512^2 view on lavapipe.
+// on lavapipe with 102k triangles (measured 2026-12-12) six 128^2 faces cost
+// about 1.7x one 512^2 view, and 2.5-2.8x at 512^2 faces: geometry dominates.
 #include <cstdint>
 #include <optional>
 #include <vector>

@@ -1,7 +1,9 @@
 #pragma once
 // The benchmark's workload: random vertices in a shell of radius 1.05..3
 // around a unit sphere, the eye at distance 4, 512x512 with a 45 degree field
-// of view (the figures of FACTS.md were measured on this), and the accuracy of
+// of view (on this workload with 1M vertices, lavapipe on 2 threads, measured
+// 2026-12-12: the paper's triangle solver with an edge stop rule took about
+// 288 ms and damped Newton with a line search about 122 ms), and the accuracy of
 // a solve against the exact reflection.
 #include <cstdint>
 #include <span>
