@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -35,11 +39,13 @@ TEST(AtomicFile, WriterSucceedsFileAppearsWithNoTemporaryLeft) {
   });
   EXPECT_EQ(readText(target), "content");
   EXPECT_EQ(folder.entries(), std::vector<std::string>{"out.png"});
-  // Same folder (so the rename is atomic) and same extension.
-  EXPECT_EQ(std::filesystem::path(seenTemporary).parent_path(),
-            std::filesystem::path(target).parent_path());
-  EXPECT_EQ(std::filesystem::path(seenTemporary).extension(), ".png");
-  EXPECT_NE(seenTemporary, target);
+  // Same folder (so the rename is atomic); hidden, naming the target, and not
+  // ending in its extension, so a left-over temporary cannot pass for a result.
+  const std::filesystem::path temporary(seenTemporary);
+  EXPECT_EQ(temporary.parent_path(), std::filesystem::path(target).parent_path());
+  const std::string name = temporary.filename().string();
+  EXPECT_EQ(name.rfind(".out.png.tmp-", 0), 0u) << name;
+  EXPECT_NE(name.substr(name.size() - 4), ".png") << name;
 }
 
 TEST(AtomicFile, WriterThrowsLeavesNoFileAndRethrows) {
@@ -113,6 +119,80 @@ TEST(AtomicFile, FolderThatIsAFileIsAClearError) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), target + ": '" + folder.file("plain") + "' is not a folder");
   }
+}
+
+// Writes through `write` must be refused before the writer runs, with `why`
+// in the message, leaving what is at `target` as it was.
+void expectRefused(const std::string& target, const std::string& why) {
+  bool called = false;
+  try {
+    writeFileAtomically(target, [&](const std::string& temporary) {
+      called = true;
+      writeText(temporary, "new");
+    });
+    FAIL() << "expected spec::Error for " << target;
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(target + ": ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(called);
+}
+
+// A rename would replace the link itself with a regular file; the link and the
+// file it points to both stay as they were.
+TEST(AtomicFile, RefusesASymbolicLinkAndLeavesLinkAndTargetAlone) {
+  TempFolder folder;
+  writeText(folder.file("real.png"), "old");
+  std::filesystem::create_symlink("real.png", folder.file("link.png"));
+  expectRefused(folder.file("link.png"), "is a symbolic link");
+  EXPECT_TRUE(std::filesystem::is_symlink(folder.file("link.png")));
+  EXPECT_EQ(readText(folder.file("real.png")), "old");
+  EXPECT_EQ(folder.entries(), (std::vector<std::string>{"link.png", "real.png"}));
+  // A dangling link is refused too: writing would create a file in its place.
+  std::filesystem::create_symlink("nowhere.png", folder.file("dangling.png"));
+  expectRefused(folder.file("dangling.png"), "is a symbolic link");
+}
+
+// As a FIFO stands for any non-regular file (a device node such as /dev/full
+// behaves the same, but only root may create one).
+TEST(AtomicFile, RefusesAFifoAndLeavesItAFifo) {
+  TempFolder folder;
+  ASSERT_EQ(::mkfifo(folder.file("pipe.csv").c_str(), 0600), 0);
+  expectRefused(folder.file("pipe.csv"), "is not a regular file");
+  EXPECT_TRUE(std::filesystem::is_fifo(folder.file("pipe.csv")));
+  EXPECT_EQ(folder.entries(), std::vector<std::string>{"pipe.csv"});
+}
+
+TEST(AtomicFile, RefusesAFolder) {
+  TempFolder folder;
+  std::filesystem::create_directory(folder.file("sub.png"));
+  expectRefused(folder.file("sub.png"), "is a folder");
+  EXPECT_TRUE(std::filesystem::is_directory(folder.file("sub.png")));
+}
+
+// The file system's limit (255 bytes a name) would surface as a bare
+// "File name too long" from the standard library; the check names the path
+// and the limit, leaving room for the temporary's suffix.
+TEST(AtomicFile, TooLongANameIsAClearErrorNamingThePath) {
+  TempFolder folder;
+  const std::string target = folder.file(std::string(300, 'a') + ".png");
+  expectRefused(target, "file name of 304 characters is too long (at most " +
+                            std::to_string(kMaxOutputNameLength) + ")");
+  // The longest name allowed still works, temporary suffix included.
+  const std::string longest = folder.file(std::string(kMaxOutputNameLength - 4, 'b') + ".png");
+  writeFileAtomically(longest, [](const std::string& temporary) { writeText(temporary, "ok"); });
+  EXPECT_EQ(readText(longest), "ok");
+}
+
+TEST(AtomicFile, CheckOutputPathWritesNothing) {
+  TempFolder folder;
+  EXPECT_NO_THROW(checkOutputPath(folder.file("fresh.exr")));
+  writeText(folder.file("old.exr"), "old");
+  EXPECT_NO_THROW(checkOutputPath(folder.file("old.exr")));
+  EXPECT_THROW(checkOutputPath(folder.file("missing/x.exr")), Error);
+  EXPECT_THROW(checkOutputPath(folder.file("")), Error);
+  EXPECT_EQ(folder.entries(), std::vector<std::string>{"old.exr"});
+  EXPECT_EQ(readText(folder.file("old.exr")), "old");
 }
 
 }  // namespace
