@@ -1,5 +1,6 @@
 #include "engine/scene/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +16,21 @@ glm::mat4 projectionMatrix(const Camera& camera, float aspect) {
       glm::perspectiveRH_ZO(glm::radians(camera.yfovDegrees), aspect, camera.znear, camera.zfar);
   projection[1][1] = -projection[1][1];  // Vulkan's framebuffer Y points down
   return projection;
+}
+
+void fitDepthRange(Camera& camera, const glm::vec3& lo, const glm::vec3& hi) {
+  if (!(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z)) return;
+  const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+  float nearest = INFINITY, farthest = -INFINITY;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+    const float depth = glm::dot(p - camera.eye, forward);
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  if (!(farthest > 0.0f)) return;
+  camera.zfar = farthest * 1.01f;
+  camera.znear = std::max(nearest * 0.99f, camera.zfar * 1e-3f);
 }
 
 Ray primaryRay(const Camera& camera, uint32_t width, uint32_t height, float x, float y) {

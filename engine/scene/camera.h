@@ -19,6 +19,14 @@ struct Ray {
   glm::vec3 direction;  // unit length
 };
 
+// Sets znear and zfar so that the box [lo, hi] lies between the planes, seen
+// from the camera's eye along its view axis: far just beyond the box's
+// farthest corner, near just before its nearest one, but never closer than
+// far / 1000 (an eye inside the box gets that; a D32 float depth buffer
+// resolves about 6e-5 of far at the far end then). Leaves the camera as it is
+// for an empty box (lo > hi) or one wholly behind the eye.
+void fitDepthRange(Camera& camera, const glm::vec3& lo, const glm::vec3& hi);
+
 // The primary ray through the centre of pixel (x, y) of a width x height image.
 Ray primaryRay(const Camera& camera, uint32_t width, uint32_t height, float x, float y);
 

@@ -5,6 +5,7 @@ add_executable(specular
   scene_options.cpp
   solver_arguments.cpp
   output_options.cpp
+  output_paths.cpp
   gpu_session.cpp
   render_methods.cpp
   render_command.cpp

@@ -91,16 +91,19 @@ std::optional<float> Arguments::number(const std::string& name, float min, float
 std::optional<glm::vec3> Arguments::vec3(const std::string& name) const {
   auto value = text(name);
   if (!value) return std::nullopt;
+  // Exactly three comma-separated numbers: an empty component ("1,2,3,",
+  // "1,,3") is an error, not skipped.
   glm::vec3 result(0.0f);
-  std::stringstream stream(*value);
-  std::string part;
-  int count = 0;
-  while (std::getline(stream, part, ',')) {
-    auto parsed = parseFloat(part);
-    if (!parsed || count >= 3) bad(name, *value, "expected three finite numbers X,Y,Z");
-    result[count++] = *parsed;
+  size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const size_t comma = value->find(',', start);
+    const bool last = i == 2;
+    if (last != (comma == std::string::npos)) bad(name, *value, "expected three finite numbers X,Y,Z");
+    auto parsed = parseFloat(value->substr(start, last ? std::string::npos : comma - start));
+    if (!parsed) bad(name, *value, "expected three finite numbers X,Y,Z");
+    result[i] = *parsed;
+    start = comma + 1;
   }
-  if (count != 3) bad(name, *value, "expected three finite numbers X,Y,Z");
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "engine/image/png_io.h"
 #include "samples/specular/arguments.h"
 #include "samples/specular/commands.h"
+#include "samples/specular/output_paths.h"
 
 namespace spec::cli {
 namespace {
@@ -44,6 +45,13 @@ int runCompare(const std::vector<std::string>& argv) {
   if (auto curve = args.choice("--tonemap", {"aces", "clamp"}))
     options.toneMap.curve = image::parseToneCurve(*curve);
 
+  const auto diffPath = args.text("--out-diff");
+  if (diffPath) {
+    // The difference image is false colour for the eye, 8-bit: PNG only.
+    requireExtension({"--out-diff", *diffPath}, {".png"});
+    checkOutputPaths({{"--out-diff", *diffPath}});
+  }
+
   const image::ImageRGBA a = image::readExr(files[0]);
   const image::ImageRGBA b = image::readExr(files[1]);
   image::Mask mask;
@@ -52,7 +60,7 @@ int runCompare(const std::vector<std::string>& argv) {
     options.mask = &mask;
   }
   const image::CompareResult result = image::compareImages(a, b, options);
-  if (auto diffPath = args.text("--out-diff")) image::writePng(*diffPath, image::makeDiffImage(a, b, options));
+  if (diffPath) image::writePng(*diffPath, image::makeDiffImage(a, b, options));
   const std::string report = args.has("--json") ? image::formatCompareJson(result)
                                                 : image::formatCompareText(result);
   std::printf("%s\n", report.c_str());

@@ -10,7 +10,9 @@ namespace {
 
 gpu::ContextOptions contextOptions(const Arguments& args) {
   gpu::ContextOptions options;
+  // The same checks as the tests run under: the layer with synchronization validation.
   options.validation = args.has("--validate");
+  options.synchronizationValidation = options.validation;
   if (auto device = args.integer("--device", 0, 64)) options.deviceIndex = int(*device);
   return options;
 }

@@ -2,13 +2,16 @@
 //   specular render  ...   render a scene (rasterizer or Embree reference)
 //   specular solve   ...   solve every scene vertex's reflection, write a CSV
 //   specular compare ...   compare two images
-// Exit codes: 0 success, 1 a failed operation or bad input file, 2 a usage error.
+// Exit codes: 0 success, 1 a failed operation or bad input file, 2 a usage error;
+// killed by SIGINT or SIGTERM it removes the file it was writing, says so, and
+// dies of that signal (a shell reports 130 or 143).
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
 
 #include "engine/base/error.h"
+#include "engine/image/interrupt_cleanup.h"
 #include "samples/specular/arguments.h"
 #include "samples/specular/commands.h"
 
@@ -27,6 +30,7 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  spec::image::installInterruptCleanup("specular");
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);

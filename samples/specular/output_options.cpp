@@ -1,22 +1,12 @@
 #include "samples/specular/output_options.h"
 
 #include <cstdio>
-#include <filesystem>
 
 #include "engine/base/error.h"
 #include "engine/image/png_io.h"
+#include "samples/specular/output_paths.h"
 
 namespace spec::cli {
-namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  for (char& c : extension) c = char(std::tolower((unsigned char)c));
-  return extension;
-}
-
-}  // namespace
-
 std::vector<std::string> outputOptionNames() { return {"--out", "--out-mask", "--exposure", "--tonemap"}; }
 
 std::string outputOptionsHelp() {
@@ -29,12 +19,14 @@ std::string outputOptionsHelp() {
 OutputOptions outputOptionsFromArguments(const Arguments& args) {
   OutputOptions options;
   options.imagePath = args.text("--out").value_or("out.png");
-  const std::string extension = lowerExtension(options.imagePath);
-  if (extension != ".exr" && extension != ".png")
-    throw UsageError("--out " + options.imagePath + ": expected a .exr or .png file name");
+  std::vector<OutputPath> outputs = {{"--out", options.imagePath}};
+  requireExtension(outputs.back(), {".exr", ".png"});
   options.maskPath = args.text("--out-mask");
-  if (options.maskPath && lowerExtension(*options.maskPath) != ".png")
-    throw UsageError("--out-mask " + *options.maskPath + ": expected a .png file name");
+  if (options.maskPath) {
+    outputs.push_back({"--out-mask", *options.maskPath});
+    requireExtension(outputs.back(), {".png"});
+  }
+  checkOutputPaths(outputs);
   options.toneMap.exposureEV = args.number("--exposure", -64.0f, 64.0f).value_or(0.0f);
   if (auto curve = args.choice("--tonemap", {"aces", "clamp"})) options.toneMap.curve = image::parseToneCurve(*curve);
   return options;

@@ -19,7 +19,8 @@ struct OutputOptions {
 
 std::vector<std::string> outputOptionNames();
 std::string outputOptionsHelp();
-// Checks the paths' extensions and the tone-map values before any rendering.
+// Checks the output paths (extensions, folders, what is there, no two the
+// same: see output_paths.h) and the tone-map values before any rendering.
 OutputOptions outputOptionsFromArguments(const Arguments& args);
 
 // Writes the image (and, when asked for, the mask of reflector pixels), each

@@ -7,12 +7,19 @@
 #include "samples/specular/commands.h"
 #include "samples/specular/compare_sheet_render.h"
 #include "samples/specular/output_options.h"
+#include "samples/specular/output_paths.h"
 #include "samples/specular/render_methods.h"
 #include "samples/specular/scene_options.h"
 #include "samples/specular/solver_arguments.h"
 
 namespace spec::cli {
 namespace {
+
+// Memory grows with the pixels: --method none at 8192x8192 peaked at 4.6 GB
+// on lavapipe (measured 2026-12-15), and the sheet of --compare keeps six
+// panels and three float renders at once, so it gets a quarter of the pixels.
+constexpr uint32_t kMaxSide = 8192;
+constexpr uint32_t kMaxCompareSide = 4096;
 
 const char* kRenderHelp =
     "usage: specular render [options]\n"
@@ -23,7 +30,8 @@ const char* kRenderHelp =
     "\n"
     "options:\n"
     "%s"
-    "  --size WxH             image size in pixels (default 512x512, at most 8192 a side)\n"
+    "  --size WxH             image size in pixels (default 512x512, at most 8192 a side,\n"
+    "                         with --compare at most 4096 a side)\n"
     "  --method exact|envmap|none|embree\n"
     "                         exact: reflected scene vertices (default); envmap: a cube map\n"
     "                         from the reflector's centre; none: no reflections; embree: the\n"
@@ -37,7 +45,8 @@ const char* kRenderHelp =
     "  --bounces N            embree: mirror bounces followed per path, 0..16 (default 1)\n"
     "  --threads N            embree: CPU threads, 0 = all cores (default 0)\n"
     "%s"
-    "  --validate             enable the Khronos validation layer; any message fails the command\n"
+    "  --validate             enable the Khronos validation layer with synchronization\n"
+    "                         validation; any message fails the command\n"
     "  --device N             Vulkan device index (default: $SPECULAR_DEVICE, else the first suitable)\n";
 
 void printSceneSize(const scene::Scene& scene) {
@@ -64,12 +73,13 @@ int runRender(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw UsageError(args.positional()[0] + ": unexpected argument (see --help)");
   // Every option is checked before any work, so a typo costs nothing.
   const OutputOptions output = outputOptionsFromArguments(args);
-  const glm::uvec2 size = args.size("--size", 8192).value_or(glm::uvec2(512, 512));
-  const std::string method = args.choice("--method", {"exact", "envmap", "none", "embree"}).value_or("exact");
   const bool compare = args.has("--compare");
+  const glm::uvec2 size = args.size("--size", compare ? kMaxCompareSide : kMaxSide).value_or(glm::uvec2(512, 512));
+  const std::string method = args.choice("--method", {"exact", "envmap", "none", "embree"}).value_or("exact");
   if (compare && args.text("--method")) throw UsageError("--compare: renders every method; drop --method");
-  if (compare && output.imagePath.size() > 4 && output.imagePath.substr(output.imagePath.size() - 4) != ".png")
+  if (compare && lowerExtension(output.imagePath) != ".png")
     throw UsageError("--out " + output.imagePath + ": --compare writes a .png sheet");
+  if (compare && output.maskPath) throw UsageError("--out-mask: --compare writes the sheet only; drop --out-mask");
   reflection::ReflectionRenderOptions options;
   options.width = size.x;
   options.height = size.y;

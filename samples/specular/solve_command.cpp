@@ -9,6 +9,7 @@
 #include "samples/specular/arguments.h"
 #include "samples/specular/commands.h"
 #include "samples/specular/gpu_session.h"
+#include "samples/specular/output_paths.h"
 #include "samples/specular/scene_options.h"
 #include "samples/specular/solver_arguments.h"
 
@@ -30,7 +31,8 @@ const char* kSolveHelp =
     "  --size WxH             the image the accuracy is measured in (default 512x512)\n"
     "%s"
     "  --out FILE.csv         where to write the rows (required)\n"
-    "  --validate             enable the Khronos validation layer\n"
+    "  --validate             enable the Khronos validation layer with synchronization\n"
+    "                         validation; any message fails the command\n"
     "  --device N             Vulkan device index\n";
 
 void writeCsv(const std::string& path, const reflection::SceneSolve& solve) {
@@ -89,6 +91,8 @@ int runSolve(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw UsageError(args.positional()[0] + ": unexpected argument (see --help)");
   const auto out = args.text("--out");
   if (!out) throw UsageError("--out: required (the CSV file to write)");
+  requireExtension({"--out", *out}, {".csv"});
+  checkOutputPaths({{"--out", *out}});
   const glm::uvec2 size = args.size("--size", 8192).value_or(glm::uvec2(512, 512));
   const reflection::SolverOptions options = solverOptionsFromArguments(args);
   args.integer("--device", 0, 64);

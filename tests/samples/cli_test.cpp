@@ -9,20 +9,13 @@
 
 #include "engine/image/exr_io.h"
 #include "engine/image/png_io.h"
+#include "tests/samples/cli_checks.h"
 #include "tests/samples/cli_runner.h"
 
 namespace spec::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-size_t lineCount(const std::string& text) {
-  size_t lines = 0;
-  for (char c : text) lines += c == '\n';
-  return lines + (!text.empty() && text.back() != '\n');
-}
-
-bool folderIsEmpty(const std::string& folder) { return fs::is_empty(folder); }
 
 struct BadArguments {
   std::vector<std::string> args;
@@ -61,6 +54,36 @@ TEST(SpecularCli, NonsenseOptionValuesAreUsageErrors) {
       {{"render", "--frobnicate", "--out", out}, "--frobnicate"},
       {{"render", "--size"}, "--size"},
       {{"frobnicate"}, "frobnicate"},
+      // Lenient parsing: every component must be there, whole, finite.
+      {{"render", "--eye", "1,2,3,", "--out", out}, "--eye 1,2,3,"},
+      {{"render", "--eye", ",1,2,3", "--out", out}, "--eye ,1,2,3"},
+      {{"render", "--eye", "1,,3", "--out", out}, "--eye 1,,3"},
+      {{"render", "--eye", "1,2,3,4", "--out", out}, "--eye 1,2,3,4"},
+      {{"render", "--eye", "1, 2,3", "--out", out}, "--eye 1, 2,3"},
+      {{"render", "--target", "1e999,0,0", "--out", out}, "--target 1e999,0,0"},
+      {{"render", "--up", "nan,1,0", "--out", out}, "--up nan,1,0"},
+      {{"render", "--fov", "inf", "--out", out}, "--fov inf"},
+      {{"render", "--fov", "180", "--out", out}, "--fov 180"},
+      {{"render", "--fov", "45 ", "--out", out}, "--fov 45 "},
+      {{"render", "--exposure", "1e999", "--out", out}, "--exposure 1e999"},
+      {{"render", "--exposure", "100", "--out", out}, "--exposure 100"},
+      {{"render", "--tolerance", "0", "--out", out}, "--tolerance 0"},
+      {{"render", "--tolerance", "nan", "--out", out}, "--tolerance nan"},
+      {{"render", "--max-iterations", "1e3", "--out", out}, "--max-iterations 1e3"},
+      {{"render", "--max-iterations", "99999999999999999999", "--out", out}, "--max-iterations 9999"},
+      {{"render", "--threads", "-1", "--out", out}, "--threads -1"},
+      {{"render", "--threads", "1.5", "--out", out}, "--threads 1.5"},
+      {{"render", "--threads", " 2", "--out", out}, "--threads  2"},
+      {{"render", "--envmap-size", "100000", "--out", out}, "--envmap-size 100000"},
+      {{"render", "--size", "100000x100000", "--out", out}, "--size 100000x100000"},
+      {{"render", "--size", "512x", "--out", out}, "--size 512x"},
+      {{"render", "--size", "512x512x2", "--out", out}, "--size 512x512x2"},
+      {{"render", "--size", "-512x512", "--out", out}, "--size -512x512"},
+      {{"render", "--compare", "--out", folder + "/sheet.exr"}, "--out"},
+      {{"render", "--compare", "--size", "8192x64", "--out", out}, "--size 8192x64"},
+      {{"render", "--compare", "--out-mask", folder + "/m.png", "--out", out}, "--out-mask"},
+      {{"solve", "--out", folder + "/rows.txt"}, "--out " + folder + "/rows.txt"},
+      {{"compare", "a.exr", "b.exr", "--out-diff", folder + "/d.exr"}, "--out-diff " + folder + "/d.exr"},
   };
   for (const BadArguments& bad : cases) {
     const CliRun run = runCli(bad.args);
@@ -101,6 +124,8 @@ TEST(SpecularCli, BuiltinSceneRasterMatchesReferenceCoverageAndBrightness) {
       {"render", "--scene", "builtin", "--size", "160x120", "--method", "none", "--validate", "--out", raster,
        "--out-mask", mask});
   ASSERT_EQ(rasterRun.exitCode, 0) << rasterRun.err;
+  EXPECT_NE(rasterRun.err.find("validation on (with synchronization)"), std::string::npos)
+      << "--validate runs the checks the tests run: " << rasterRun.err;
   EXPECT_NE(rasterRun.out.find("triangles"), std::string::npos);
   EXPECT_NE(rasterRun.out.find("gpu pass forward"), std::string::npos);
   const CliRun referenceRun = runCli({"render", "--scene", "builtin", "--size", "160x120", "--method",

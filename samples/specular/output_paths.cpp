@@ -1,0 +1,60 @@
+#include "samples/specular/output_paths.h"
+
+#include <cctype>
+#include <filesystem>
+#include <system_error>
+
+#include "engine/base/error.h"
+#include "engine/image/atomic_file.h"
+#include "samples/specular/arguments.h"
+
+namespace spec::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Same file: the same path once "." , ".." and linked folders are resolved,
+// or, when both exist, the same inode (hard links).
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  const fs::path canonicalA = fs::weakly_canonical(fs::absolute(a), ec);
+  if (ec) return false;
+  const fs::path canonicalB = fs::weakly_canonical(fs::absolute(b), ec);
+  if (ec) return false;
+  if (canonicalA == canonicalB) return true;
+  return fs::equivalent(a, b, ec) && !ec;
+}
+
+}  // namespace
+
+std::string lowerExtension(const std::string& path) {
+  std::string extension = fs::path(path).extension().string();
+  for (char& c : extension) c = char(std::tolower((unsigned char)c));
+  return extension;
+}
+
+void requireExtension(const OutputPath& output, const std::vector<std::string>& extensions) {
+  const std::string extension = lowerExtension(output.path);
+  std::string list;
+  for (const std::string& allowed : extensions) {
+    if (extension == allowed) return;
+    list += (list.empty() ? "" : " or ") + allowed;
+  }
+  throw UsageError(output.option + " " + output.path + ": expected a " + list + " file name");
+}
+
+void checkOutputPaths(const std::vector<OutputPath>& outputs) {
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    try {
+      image::checkOutputPath(outputs[i].path);
+    } catch (const Error& e) {
+      throw UsageError(outputs[i].option + " " + e.what());
+    }
+    for (size_t j = 0; j < i; ++j)
+      if (sameFile(outputs[i].path, outputs[j].path))
+        throw UsageError(outputs[i].option + " " + outputs[i].path + ": names the same file as " +
+                         outputs[j].option + " " + outputs[j].path);
+  }
+}
+
+}  // namespace spec::cli
