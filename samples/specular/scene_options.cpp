@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "engine/base/error.h"
 #include "engine/scene/builtin_scene.h"
@@ -22,16 +23,27 @@ std::string sceneOptionsHelp() {
          "  --target X,Y,Z         point the camera looks at; with --eye or --target the near\n"
          "                         and far planes are fitted to the scene from the new view\n"
          "  --up X,Y,Z             camera up direction (default 0,1,0)\n"
-         "  --fov DEG              vertical field of view in degrees, (0, 180)\n";
+         "  --fov DEG              vertical field of view in degrees, 0.1..179\n";
 }
 
 scene::Scene loadSceneFromArguments(const Arguments& args) {
   const std::string source = args.text("--scene").value_or("builtin");
   if (source == "builtin") return scene::makeBuiltinScene();
+  // A device or FIFO would be read until it ends, which /dev/zero never does.
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(source, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status))
+    fail(source, "not a regular file (a device, FIFO or socket), not a glTF file");
   return scene::loadGltf(source);
 }
 
 namespace {
+
+// Narrower views are all one pixel; wider ones squeeze everything into the
+// middle of the picture (tan of half the angle grows without bound).
+constexpr float kMinFovDegrees = 0.1f;
+constexpr float kMaxFovDegrees = 179.0f;
 
 std::string sceneLabel(const Arguments& args) {
   const std::string source = args.text("--scene").value_or("builtin");
@@ -105,11 +117,7 @@ scene::Camera cameraFromArguments(const Arguments& args, const scene::Scene& sce
   if (auto eye = args.vec3("--eye")) camera.eye = *eye;
   if (auto target = args.vec3("--target")) camera.target = *target;
   if (auto up = args.vec3("--up")) camera.up = *up;
-  if (auto fov = args.number("--fov", 0.0f, 180.0f)) {
-    if (*fov <= 0.0f || *fov >= 180.0f)
-      throw UsageError("--fov " + *args.text("--fov") + ": expected degrees strictly between 0 and 180");
-    camera.yfovDegrees = *fov;
-  }
+  if (auto fov = args.number("--fov", kMinFovDegrees, kMaxFovDegrees)) camera.yfovDegrees = *fov;
   checkCamera(args, camera, sceneCamera);
   // The planes follow the camera actually used: a scene camera keeps its own
   // unless the options moved it; every method (Embree too) clips at them.

@@ -1,8 +1,12 @@
 // The `specular` tool as a user runs it: every bad input gets one line on
 // stderr naming the input, a non-zero exit code and no output file; good runs
 // write the images they promise.
+#include <sys/stat.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -63,6 +67,8 @@ TEST(SpecularCli, NonsenseOptionValuesAreUsageErrors) {
       {{"render", "--target", "1e999,0,0", "--out", out}, "--target 1e999,0,0"},
       {{"render", "--up", "nan,1,0", "--out", out}, "--up nan,1,0"},
       {{"render", "--fov", "inf", "--out", out}, "--fov inf"},
+      {{"render", "--fov", "1e-30", "--out", out}, "--fov 1e-30"},
+      {{"render", "--fov", "179.5", "--out", out}, "--fov 179.5"},
       {{"render", "--fov", "180", "--out", out}, "--fov 180"},
       {{"render", "--fov", "45 ", "--out", out}, "--fov 45 "},
       {{"render", "--exposure", "1e999", "--out", out}, "--exposure 1e999"},
@@ -109,6 +115,24 @@ TEST(SpecularCli, BadSceneFilesFailWithOneLineAndNoOutput) {
   EXPECT_FALSE(fs::exists(out));
   fs::remove(malformed);
   EXPECT_TRUE(folderIsEmpty(folder));
+}
+
+// A FIFO (or a device such as /dev/zero) as the scene would be read until it
+// ends, that is forever: it is refused at once.
+TEST(SpecularCli, ASceneThatIsNotARegularFileIsRefusedAtOnce) {
+  const std::string folder = freshTestFolder("fifo-scene");
+  const std::string scene = folder + "/scene.gltf";
+  ASSERT_EQ(::mkfifo(scene.c_str(), 0600), 0);
+  CliProcess process({"render", "--scene", scene, "--size", "16x16", "--out", folder + "/x.png"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (process.running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_FALSE(process.running()) << "still reading the FIFO after 30 s";
+  const CliRun run = process.wait();
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find(scene + ": not a regular file"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(folder + "/x.png"));
 }
 
 // Raster and reference render the built-in scene with the same camera; without
