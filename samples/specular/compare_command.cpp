@@ -21,7 +21,7 @@ const char* kCompareHelp =
     "\n"
     "options:\n"
     "  --mask MASK.png       compare only where the mask is non-zero (e.g. render --out-mask)\n"
-    "  --out-diff DIFF.png   write a false-colour difference image\n"
+    "  --out-diff DIFF.png   write a false-colour difference image (8-bit, .png only)\n"
     "  --threshold T         per-pixel error threshold in [0,1] after tone mapping (default 2/255)\n"
     "  --exposure EV         exposure in stops applied before tone mapping (default 0)\n"
     "  --tonemap aces|clamp  tone curve (default aces)\n"

@@ -4,3 +4,6 @@ specular_add_test(specular_cli_tests
   LIBS specular_image specular_scene nlohmann_json::nlohmann_json)
 target_compile_definitions(specular_cli_tests PRIVATE SPECULAR_CLI_PATH="$<TARGET_FILE:specular>")
 add_dependencies(specular_cli_tests specular)
+
+# The sources cite nothing outside the repository.
+specular_add_test(specular_repository_text_tests SOURCES repository_text_test.cpp)
