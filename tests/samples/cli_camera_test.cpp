@@ -71,6 +71,22 @@ TEST(SpecularCliCamera, EyeOptionsRefitNearAndFarForRasterAndReference) {
   }
 }
 
+// The built-in scene's own camera has its far plane at 30 units; moved 45
+// units out by --eye, it must still see the room.
+TEST(SpecularCliCamera, EyeOptionsRefitASceneCamerasPlanes) {
+  const std::string folder = freshTestFolder("camera-scene-camera");
+  std::vector<double> covered;
+  for (const char* method : {"none", "embree"}) {
+    const std::string out = folder + "/" + method + ".exr";
+    const CliRun run = runCli({"render", "--size", "48x48", "--method", method, "--bounces", "0", "--eye", "0,5,45",
+                               "--target", "0,1,0", "--out", out});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    covered.push_back(coverage(image::readExr(out)));
+    EXPECT_GT(covered.back(), 0.02) << method << ": the far plane of 30 units would leave nothing";
+  }
+  EXPECT_NEAR(covered[0], covered[1], 0.01);
+}
+
 // The glTF loader keeps a camera at 3e38 (finite), but its target, one unit
 // ahead, is the same float: the scene is at fault, not --eye/--target.
 TEST(SpecularCliCamera, AFaultySceneCameraIsBlamedOnTheScene) {

@@ -3,6 +3,7 @@
 // run killed while writing leaves nothing behind.
 #include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -46,6 +47,16 @@ TEST(SpecularCliOutput, AMissingFolderForAnyOutputIsRefusedBeforeRendering) {
   const CliRun compare = runCli({"compare", folder + "/a.exr", folder + "/b.exr", "--out-diff", folder + "/no/d.png"});
   EXPECT_EQ(compare.exitCode, 2) << compare.err;
   EXPECT_NE(compare.err.find("--out-diff " + folder + "/no/d.png"), std::string::npos) << compare.err;
+  // A folder without write permission; root may write anywhere, so this case
+  // only exists for other users.
+  if (::geteuid() != 0) {
+    fs::create_directory(folder + "/locked");
+    fs::permissions(folder + "/locked", fs::perms::owner_read | fs::perms::owner_exec);
+    expectRefusedBeforeWork(runCli({"render", "--size", "16x16", "--out", folder + "/locked/x.png"}),
+                            "--out " + folder + "/locked/x.png", "is not writable");
+    fs::permissions(folder + "/locked", fs::perms::owner_all);
+    fs::remove(folder + "/locked");
+  }
   EXPECT_TRUE(folderIsEmpty(folder));
 }
 
