@@ -49,7 +49,9 @@ int runCompare(const std::vector<std::string>& argv) {
   if (diffPath) {
     // The difference image is false colour for the eye, 8-bit: PNG only.
     requireExtension({"--out-diff", *diffPath}, {".png"});
-    checkOutputPaths({{"--out-diff", *diffPath}});
+    std::vector<PathOption> inputs = {{"A", files[0]}, {"B", files[1]}};
+    if (auto maskPath = args.text("--mask")) inputs.push_back({"--mask", *maskPath});
+    checkOutputPaths({{"--out-diff", *diffPath}}, inputs);
   }
 
   const image::ImageRGBA a = image::readExr(files[0]);

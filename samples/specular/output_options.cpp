@@ -19,7 +19,7 @@ std::string outputOptionsHelp() {
 OutputOptions outputOptionsFromArguments(const Arguments& args) {
   OutputOptions options;
   options.imagePath = args.text("--out").value_or("out.png");
-  std::vector<OutputPath> outputs = {{"--out", options.imagePath}};
+  std::vector<PathOption> outputs = {{"--out", options.imagePath}};
   requireExtension(outputs.back(), {".exr", ".png"});
   options.maskPath = args.text("--out-mask");
   if (options.maskPath) {

@@ -33,7 +33,7 @@ std::string lowerExtension(const std::string& path) {
   return extension;
 }
 
-void requireExtension(const OutputPath& output, const std::vector<std::string>& extensions) {
+void requireExtension(const PathOption& output, const std::vector<std::string>& extensions) {
   const std::string extension = lowerExtension(output.path);
   std::string list;
   for (const std::string& allowed : extensions) {
@@ -43,17 +43,20 @@ void requireExtension(const OutputPath& output, const std::vector<std::string>& 
   throw UsageError(output.option + " " + output.path + ": expected a " + list + " file name");
 }
 
-void checkOutputPaths(const std::vector<OutputPath>& outputs) {
+void checkOutputPaths(const std::vector<PathOption>& outputs, const std::vector<PathOption>& inputs) {
   for (size_t i = 0; i < outputs.size(); ++i) {
+    const PathOption& output = outputs[i];
     try {
-      image::checkOutputPath(outputs[i].path);
+      image::checkOutputPath(output.path);
     } catch (const Error& e) {
-      throw UsageError(outputs[i].option + " " + e.what());
+      throw UsageError(output.option + " " + e.what());
     }
-    for (size_t j = 0; j < i; ++j)
-      if (sameFile(outputs[i].path, outputs[j].path))
-        throw UsageError(outputs[i].option + " " + outputs[i].path + ": names the same file as " +
-                         outputs[j].option + " " + outputs[j].path);
+    std::vector<PathOption> others(outputs.begin(), outputs.begin() + std::ptrdiff_t(i));
+    others.insert(others.end(), inputs.begin(), inputs.end());
+    for (const PathOption& other : others)
+      if (sameFile(output.path, other.path))
+        throw UsageError(output.option + " " + output.path + ": names the same file as " + other.option + " " +
+                         other.path);
   }
 }
 

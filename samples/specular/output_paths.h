@@ -7,8 +7,9 @@
 
 namespace spec::cli {
 
-struct OutputPath {
-  std::string option;  // "--out", "--out-mask", ...
+// A file named on the command line and the option (or role) that named it.
+struct PathOption {
+  std::string option;  // "--out", "--out-mask", "A", ...
   std::string path;
 };
 
@@ -16,12 +17,12 @@ struct OutputPath {
 std::string lowerExtension(const std::string& path);
 
 // Throws UsageError("<option> <path>: expected a <one of extensions> file name").
-void requireExtension(const OutputPath& output, const std::vector<std::string>& extensions);
+void requireExtension(const PathOption& output, const std::vector<std::string>& extensions);
 
-// For each output, what image::checkOutputPath checks (folder exists and is
+// For each output, what image::checkPathOption checks (folder exists and is
 // writable, the name is not too long, nothing but a regular file is there),
-// and that no two outputs name the same file. Throws UsageError naming the
-// option; writes nothing.
-void checkOutputPaths(const std::vector<OutputPath>& outputs);
+// and that no two outputs, and no output and input, name the same file.
+// Throws UsageError naming the option; writes nothing.
+void checkOutputPaths(const std::vector<PathOption>& outputs, const std::vector<PathOption>& inputs = {});
 
 }  // namespace spec::cli

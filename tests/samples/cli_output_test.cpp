@@ -73,6 +73,12 @@ TEST(SpecularCliOutput, TwoOutputsNamingTheSameFileAreRefused) {
   expectRefusedBeforeWork(runCli({"render", "--size", "16x16", "--out", picture, "--out-mask", folder + "/alias.png"}),
                           "--out-mask", "names the same file");
   EXPECT_EQ(readText(picture), "old");
+  // compare's difference image must not replace its mask input.
+  const CliRun compare = runCli({"compare", folder + "/a.exr", folder + "/b.exr", "--mask", picture, "--out-diff",
+                                 folder + "/sub/../x.png"});
+  EXPECT_EQ(compare.exitCode, 2) << compare.err;
+  EXPECT_NE(compare.err.find("names the same file as --mask " + picture), std::string::npos) << compare.err;
+  EXPECT_EQ(readText(picture), "old");
   EXPECT_EQ(folderEntries(folder), (std::vector<std::string>{"alias.png", "sub", "x.png"}));
 }
 
