@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "engine/base/error.h"
@@ -13,15 +14,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Same file: the same path once "." , ".." and linked folders are resolved,
-// or, when both exist, the same inode (hard links).
-bool sameFile(const std::string& a, const std::string& b) {
+// The absolute path with ".", ".." and linked folders resolved, as far as it exists.
+std::optional<fs::path> resolved(const std::string& path) {
   std::error_code ec;
-  const fs::path canonicalA = fs::weakly_canonical(fs::absolute(a), ec);
-  if (ec) return false;
-  const fs::path canonicalB = fs::weakly_canonical(fs::absolute(b), ec);
-  if (ec) return false;
-  if (canonicalA == canonicalB) return true;
+  const fs::path absolute = fs::absolute(path, ec);
+  if (ec) return std::nullopt;
+  fs::path canonical = fs::weakly_canonical(absolute, ec);
+  if (ec) return std::nullopt;
+  return canonical;
+}
+
+// Same file: the same resolved path or, when both exist, the same inode (hard links).
+bool sameFile(const std::string& a, const std::string& b) {
+  const std::optional<fs::path> resolvedA = resolved(a), resolvedB = resolved(b);
+  if (resolvedA && resolvedB && *resolvedA == *resolvedB) return true;
+  std::error_code ec;
   return fs::equivalent(a, b, ec) && !ec;
 }
 
