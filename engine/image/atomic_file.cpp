@@ -102,10 +102,10 @@ void checkOutputPath(const std::string& path) {
   if (name.empty() || name == "." || name == "..") fail(path, "not a file name");
   if (name.size() > kMaxOutputNameLength)
     fail(path, "file name of " + std::to_string(name.size()) + " characters is too long (at most " +
-                                         std::to_string(kMaxOutputNameLength) + ")");
+                   std::to_string(kMaxOutputNameLength) + ")");
   if (path.size() >= PATH_MAX)
     fail(path, "path of " + std::to_string(path.size()) + " characters is too long (at most " +
-                                         std::to_string(PATH_MAX - 1) + ")");
+                   std::to_string(PATH_MAX - 1) + ")");
   checkFolderWritable(path, target.parent_path());
   checkReplaceable(path);
 }

@@ -178,6 +178,10 @@ TEST(AtomicFile, TooLongANameIsAClearErrorNamingThePath) {
   const std::string target = folder.file(std::string(300, 'a') + ".png");
   expectRefused(target, "file name of 304 characters is too long (at most " +
                             std::to_string(kMaxOutputNameLength) + ")");
+  // A path beyond PATH_MAX (4096) made of short folder names.
+  std::string deep = folder.file("");
+  while (deep.size() < 5000) deep += "abcdefgh/";
+  expectRefused(deep + "x.png", "characters is too long (at most 4095)");
   // The longest name allowed still works, temporary suffix included.
   const std::string longest = folder.file(std::string(kMaxOutputNameLength - 4, 'b') + ".png");
   writeFileAtomically(longest, [](const std::string& temporary) { writeText(temporary, "ok"); });
