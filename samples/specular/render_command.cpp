@@ -15,7 +15,7 @@
 namespace spec::cli {
 namespace {
 
-// Memory grows with the pixels: --method none at 8192x8192 peaked at 4.6 GB
+// Memory grows with the pixels: --method none at 8192x8192 peaked at 4.4 GiB
 // on lavapipe (measured 2026-12-15), and the sheet of --compare keeps six
 // panels and three float renders at once, so it gets a quarter of the pixels.
 constexpr uint32_t kMaxSide = 8192;
