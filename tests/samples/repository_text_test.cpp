@@ -28,7 +28,7 @@ TEST(RepositoryText, CitesNoNotesOutsideTheRepository) {
   const char* root = std::getenv("SPECULAR_SOURCE_DIR");
   ASSERT_NE(root, nullptr) << "SPECULAR_SOURCE_DIR is set by tests/CMakeLists.txt";
   // Split so that this file does not match itself.
-  const std::vector<std::string> forbidden = {std::string("FACTS") + ".md", std::string("/work/") + "shared",
+  const std::vector<std::string> forbidden = {std::string("FAC") + "TS.md", std::string("/work/") + "shared",
                                               std::string("shared/") + "STYLE", std::string("shared/") + "seed",
                                               std::string("shared/") + "ARCHITECTURE"};
   size_t scanned = 0;
