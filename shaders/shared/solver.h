@@ -67,11 +67,16 @@ SPEC_FN vec3 startWithinClip(SolverParams p, vec3 start, float radius, vec3 proj
   return normalize(inside * n + sqrt(max(1.0f - inside * inside, 0.0f)) * across);
 }
 
-SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
-  vec3 magnitude = abs(vertex);
-  if (!isFinite3(vertex) || max(magnitude.x, max(magnitude.y, magnitude.z)) > SPEC_SOLVER_MAX_COORDINATE)
-    return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
+// True for a point the solver can take: finite, and no coordinate beyond
+// SPEC_SOLVER_MAX_COORDINATE (so differences and squared lengths stay finite).
+SPEC_FN bool solvablePoint(vec3 x) {
+  vec3 magnitude = abs(x);
+  return isFinite3(x) && max(magnitude.x, max(magnitude.y, magnitude.z)) <= SPEC_SOLVER_MAX_COORDINATE;
+}
 
+// solveVertex in the frame centred on O (p.origin.xyz is zero; vertex, eye and
+// shape centre are relative to O): the result's P is relative to O as well.
+SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   float eyeDistance = length(vec3(p.eye) - origin);
   float vertexDistance = length(vertex - origin);
@@ -128,8 +133,10 @@ SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARA
 
   PathSample s = state.best;
   float pathToVertex = length(vertex - s.point);
+  // Float ran out of range on the way: an input the solver cannot take, not a
+  // slow solve (nothing an iteration more would fix).
   if (!isFinite3(s.point) || isnan(pathToVertex) || isinf(pathToVertex))
-    return makeResult(projection, height, state.iterations, SPEC_SOLVER_MAX_ITERATIONS);
+    return makeResult(vec3(0.0f), 0.0f, state.iterations, SPEC_SOLVER_INVALID_INPUT);
 
   uint status = state.converged ? SPEC_SOLVER_CONVERGED : SPEC_SOLVER_MAX_ITERATIONS;
   // Visibility is decided to the same accuracy as P: moving P by the tolerance
@@ -147,6 +154,28 @@ SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARA
   // The same accuracy decides whether P lies on the part of the surface that exists.
   if (clipExcess(p, s.point) > slack * s.radius) status = SPEC_SOLVER_NO_REFLECTION;
   return makeResult(s.point, pathToVertex, state.iterations, status);
+}
+
+// Solves in the frame centred on the reflector's O: world coordinates are
+// subtracted before anything else, so the float precision of every step
+// follows the reflector's size and the distances to it, not the distance from
+// the world origin (at 1e5 from the origin a float step is 0.008, a hundredth
+// of a unit sphere's radius; relative to O it is 1e-7 of it). A non-finite or
+// huge vertex, eye or O is invalid input, as is a solve whose path length
+// leaves float's range.
+SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
+  vec3 origin = vec3(p.origin);
+  if (!solvablePoint(vertex) || !solvablePoint(vec3(p.eye)) || !solvablePoint(origin) ||
+      !solvablePoint(vec3(p.shape)))
+    return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
+  SolverParams local = p;
+  local.eye = vec4(vec3(p.eye) - origin, p.eye.w);
+  local.origin = vec4(vec3(0.0f), p.origin.w);
+  local.shape = vec4(vec3(p.shape) - origin, p.shape.w);
+  SolverResult result = solveAroundOrigin(local, vertex - origin SPEC_REFLECTOR_ARG);
+  if (result.status != SPEC_SOLVER_INVALID_INPUT)
+    result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
+  return result;
 }
 
 SPEC_SHARED_END

@@ -3,6 +3,7 @@ specular_add_test(specular_solver_tests
     accuracy_test.cpp
     concave_test.cpp
     cube_map_test.cpp
+    far_from_origin_test.cpp
     scene_solve_test.cpp
     solver_pass_test.cpp
     stress_test.cpp
