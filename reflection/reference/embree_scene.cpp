@@ -1,7 +1,10 @@
 #include "reflection/reference/embree_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "engine/base/error.h"
@@ -13,6 +16,21 @@ namespace {
 
 bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(const glm::vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+bool withinReach(const glm::vec3& v) {
+  return glm::all(glm::lessThanEqual(glm::abs(v), glm::vec3(kMaxReferenceCoordinate)));
+}
+
+std::string coordinateLimit() {
+  char text[96];
+  std::snprintf(text, sizeof(text), "beyond the reference's coordinate range |x| <= %.0e", double(kMaxReferenceCoordinate));
+  return text;
+}
+
+// The diagonal of [lo, hi] (0 when empty), summed in double so no square overflows.
+float diagonal(const glm::vec3& lo, const glm::vec3& hi) {
+  return lo.x > hi.x ? 0.0f : float(glm::length(glm::dvec3(hi) - glm::dvec3(lo)));
+}
 
 std::string instanceLabel(const scene::Scene& scene, uint32_t index) {
   const std::string& name = scene.instances[index].name;
@@ -38,10 +56,27 @@ EmbreeScene::EmbreeScene(const scene::Scene& scene, int threads) : device_(threa
         finite(e.center) && finite(e.radii) && glm::all(glm::greaterThan(e.radii, glm::vec3(0.0f)));
     if (geometry.analytic && !valid)
       fail(instanceLabel(scene, surface.instance), "its fitted sphere or ellipsoid is not finite");
+    const float largest = std::max({e.radii.x, e.radii.y, e.radii.z});
+    if (geometry.analytic && !withinReach(glm::abs(e.center) + largest))
+      fail(instanceLabel(scene, surface.instance), "its fitted sphere or ellipsoid lies " + coordinateLimit());
   }
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
   for (uint32_t i = 0; i < scene.instances.size(); ++i) {
-    if (!geometries_[i].analytic) bakeTriangles(scene, i);
+    const InstanceGeometry& geometry = geometries_[i];
+    if (geometry.analytic) {
+      const reflection::Ellipsoid& e = geometry.ellipsoid;
+      const float largest = std::max({e.radii.x, e.radii.y, e.radii.z});
+      lo = glm::min(lo, e.center - largest);
+      hi = glm::max(hi, e.center + largest);
+      continue;
+    }
+    bakeTriangles(scene, i);
+    for (const glm::vec3& p : geometry.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
   }
+  size_ = diagonal(lo, hi);
 
   scene_.reset(rtcNewScene(device_.handle()));
   device_.check("creating the scene");
@@ -91,6 +126,9 @@ void EmbreeScene::bakeTriangles(const scene::Scene& scene, uint32_t index) {
     if (!finite(position) || !finite(v.normal) || !finite(v.uv))
       fail(label, "vertex " + std::to_string(k) + " of mesh " + std::to_string(instance.mesh) +
                       " has a non-finite position, normal or uv");
+    if (!withinReach(position))
+      fail(label, "vertex " + std::to_string(k) + " of mesh " + std::to_string(instance.mesh) + " lies " +
+                      coordinateLimit());
     // A zero normal stays zero; shading then falls back to the geometric normal.
     const glm::vec3 normal = normalMatrix * v.normal;
     const float length = glm::length(normal);

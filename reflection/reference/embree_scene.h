@@ -16,6 +16,11 @@
 
 namespace spec::reference {
 
+// The largest coordinate (and camera eye) the reference takes: Embree asserts
+// that every ray origin lies within 1.844e18 of the world origin, and beyond
+// about 1.8e19 squared lengths overflow float.
+inline constexpr float kMaxReferenceCoordinate = 1.0e18f;
+
 // A ray's closest hit, ready for shading.
 struct SurfaceHit {
   float t = 0.0f;
@@ -30,7 +35,7 @@ class EmbreeScene {
  public:
   // Validates and bakes the scene. threads: Embree build threads (0: all).
   // Throws spec::Error for out-of-range indices, non-finite vertices or
-  // transforms, and Embree errors.
+  // transforms, geometry beyond kMaxReferenceCoordinate, and Embree errors.
   EmbreeScene(const scene::Scene& scene, int threads);
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -42,6 +47,9 @@ class EmbreeScene {
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tFar) const;
 
   bool isReflector(uint32_t instance) const { return geometries_[instance].reflector; }
+
+  // The diagonal of the world bounds of all geometry (0 for an empty scene).
+  float size() const { return size_; }
 
   // Throws if Embree reported an error during tracing.
   void checkDevice() const { device_.check("tracing"); }
@@ -70,6 +78,7 @@ class EmbreeScene {
   EmbreeDevice device_;  // declared first: outlives the scene
   std::unique_ptr<RTCSceneTy, SceneRelease> scene_;
   std::vector<InstanceGeometry> geometries_;  // by instance index; never resized after attach
+  float size_ = 0.0f;
 };
 
 }  // namespace spec::reference

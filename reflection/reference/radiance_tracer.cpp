@@ -8,9 +8,9 @@
 
 namespace spec::reference {
 
-float surfaceOffset(const glm::vec3& position) {
-  const float magnitude = std::max({1.0f, std::abs(position.x), std::abs(position.y), std::abs(position.z)});
-  return 1e-4f * magnitude;
+float surfaceOffset(const glm::vec3& position, float sceneSize) {
+  const float magnitude = std::max({std::abs(position.x), std::abs(position.y), std::abs(position.z)});
+  return 1e-5f * sceneSize + 32.0f * std::numeric_limits<float>::epsilon() * magnitude;
 }
 
 RadianceTracer::RadianceTracer(const scene::Scene& scene, const EmbreeScene& embree,
@@ -69,7 +69,7 @@ glm::vec3 RadianceTracer::trace(const glm::vec3& origin, const glm::vec3& direct
     geometric = -geometric;
     n = -n;
   }
-  const glm::vec3 offsetOrigin = hit.position + surfaceOffset(hit.position) * geometric;
+  const glm::vec3 offsetOrigin = hit.position + surfaceOffset(hit.position, embree_.size()) * geometric;
 
   const SurfaceMaterial material = materialAt(hit);
   uint32_t shadowedLights = 0;

@@ -16,9 +16,12 @@ namespace spec::reference {
 
 // Shadow and reflection rays start this far from the surface along its
 // viewer-side geometric normal, so they do not hit their own surface again:
-// 1e-4 scene units, relative to the point's magnitude beyond 1 (float keeps
-// about 1e-7 relative precision, Embree's robust hit points a few ulps more).
-float surfaceOffset(const glm::vec3& position);
+// 1e-5 of the scene's size (its bounds' diagonal), so the offset shrinks with
+// a small scene instead of swallowing its shadows, plus 32 float steps
+// (FLT_EPSILON, 1.2e-7, relative) of the point's largest coordinate, the
+// rounding of a hit point far from the origin (Embree's robust hits are a few
+// float steps off).
+float surfaceOffset(const glm::vec3& position, float sceneSize);
 
 class RadianceTracer {
  public:

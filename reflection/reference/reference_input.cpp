@@ -1,9 +1,12 @@
 #include "reflection/reference/reference_input.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/base/error.h"
+#include "reflection/reference/embree_scene.h"
 
 namespace spec::reference {
 namespace {
@@ -32,6 +35,13 @@ void checkCamera(const scene::Camera& camera) {
   const std::string label = "camera" + (camera.name.empty() ? "" : " '" + camera.name + "'");
   if (!finite(camera.eye) || !finite(camera.target) || !finite(camera.up))
     fail(label, "eye, target or up is not finite");
+  const float farthest = std::max({std::abs(camera.eye.x), std::abs(camera.eye.y), std::abs(camera.eye.z)});
+  if (farthest > kMaxReferenceCoordinate) {
+    char text[160];
+    std::snprintf(text, sizeof(text), "eye coordinate %.3g is beyond the reference's range |x| <= %.0e (Embree's rays)",
+                  double(farthest), double(kMaxReferenceCoordinate));
+    fail(label, text);
+  }
   const glm::vec3 forward = camera.target - camera.eye;
   if (glm::length(forward) == 0.0f) fail(label, "eye and target coincide");
   if (glm::length(glm::cross(glm::normalize(forward), camera.up)) < 1e-6f)

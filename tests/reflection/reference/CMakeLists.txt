@@ -5,6 +5,7 @@ specular_add_test(specular_reference_tests
     direct_light_test.cpp
     embree_scene_test.cpp
     mirror_test.cpp
+    numeric_range_test.cpp
     renderer_test.cpp
     failure_images.cpp
     pixel_checks.cpp
