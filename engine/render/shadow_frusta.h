@@ -35,7 +35,24 @@ struct ShadowPlan {
   std::vector<glm::mat4> layers;                // world to shadow clip space, per layer
 };
 
-// Throws spec::Error for a zero resolution or a filter radius over 4.
+// What float32 world coordinates can render (the GPU transforms them in
+// float): no coordinate beyond kMaxRenderCoordinate (past about 1.8e19 squared
+// lengths overflow and the frusta become infinite), and a float spacing at the
+// scene's farthest coordinate (|x| * FLT_EPSILON) no coarser than
+// 1/kMinRenderFeatures of the scene's size (its bounds' diagonal). Beyond that,
+// vertices and shadow depths snap to a grid as coarse as a shadow texel:
+// measured on a scene 8.6 units across with 1024^2 shadow maps, moved away
+// from the origin, the image matched the original at 1.5e5 (spacing 1/480 of
+// the size), showed shadow acne from 2e5 (1/360) and was black at 1e7.
+inline constexpr float kMaxRenderCoordinate = 1.0e18f;
+inline constexpr double kMinRenderFeatures = 512.0;
+
+// Throws spec::Error ("scene bounds: ...", naming the coordinate and the
+// bound) for bounds beyond what float32 can render.
+void checkRenderableBounds(glm::vec3 boundsMin, glm::vec3 boundsMax);
+
+// Throws spec::Error for a zero resolution or a filter radius over 4, and for
+// bounds that checkRenderableBounds refuses.
 ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::vec3 boundsMin,
                        glm::vec3 boundsMax, const ShadowSettings& settings);
 

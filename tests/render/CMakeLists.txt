@@ -4,6 +4,7 @@ specular_add_test(specular_render_tests
     instance_id_test.cpp
     known_answer_test.cpp
     render_fixture.cpp
+    renderable_bounds_test.cpp
     scene_packing_test.cpp
     shadow_culling_test.cpp
     shadow_test.cpp
