@@ -42,8 +42,8 @@ struct ShadowPlan {
 // 1/kMinRenderFeatures of the scene's size (its bounds' diagonal). Beyond that,
 // vertices and shadow depths snap to a grid as coarse as a shadow texel:
 // measured on a scene 8.6 units across with 1024^2 shadow maps, moved away
-// from the origin, the image matched the original at 1.5e5 (spacing 1/480 of
-// the size), showed shadow acne from 2e5 (1/360) and was black at 1e7.
+// from the origin, the image matched the original at 1e5 (spacing 1/720 of
+// the size), showed shadow acne from 1.5e5 (1/480) and was black at 1e7.
 inline constexpr float kMaxRenderCoordinate = 1.0e18f;
 inline constexpr double kMinRenderFeatures = 512.0;
 

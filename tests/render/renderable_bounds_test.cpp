@@ -12,6 +12,7 @@
 #include "engine/base/error.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/shadow_frusta.h"
+#include "engine/scene/light_data.h"
 #include "tests/render/render_fixture.h"
 
 namespace spec::render::testing {
@@ -76,6 +77,27 @@ TEST(RenderableBounds, SceneTooFarFromTheOriginForItsSizeIsAnError) {
   EXPECT_NO_THROW(checkRenderableBounds(glm::vec3(0.0f), glm::vec3(0.0f)));  // a point: nothing to resolve
 }
 
+TEST(RenderableBounds, ShadowFrustaHoldEveryCornerInFloatFarFromTheOrigin) {
+  // Inside the bound the float fit holds: the GPU applies the layer matrix in
+  // float, and its rounding must not push a corner of the bounds out of the
+  // layer's depth range (a clipped caster casts no shadow).
+  const glm::vec3 offset(1e5f, -6e4f, 8e4f);
+  const glm::vec3 lo = offset + glm::vec3(-3.0f, 0.0f, -3.0f), hi = offset + glm::vec3(3.0f, 1.1f, 3.0f);
+  const std::vector<gpu_shared::LightData> lights = {
+      scene::toLightData(directionalLight({0.5f, -1.0f, 0.2f}, 1.0f)),
+      scene::toLightData(pointLight(offset + glm::vec3(1.0f, 3.0f, -1.0f), 1.0f))};
+  const ShadowPlan plan = planShadows(lights, lo, hi, {});
+  for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 corner(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+      const glm::vec4 clip = plan.layers[layer] * glm::vec4(corner, 1.0f);
+      if (clip.w <= 0.0f || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w) continue;  // another face's
+      EXPECT_GE(clip.z, 0.0f) << "layer " << layer << " corner " << i;
+      EXPECT_LE(clip.z, clip.w) << "layer " << layer << " corner " << i;
+    }
+  }
+}
+
 TEST_F(RenderableBoundsTest, HugeVertexOrNodeIsAnErrorAtUploadNotABlackImage) {
   scene::Scene vertex = shadowedScene();
   vertex.meshes[vertex.instances[1].mesh].vertices[0].position = glm::vec3(3.4e38f, 0.0f, 0.0f);
@@ -97,7 +119,8 @@ TEST_F(RenderableBoundsTest, SceneMovedToTheBoundRendersAsAtTheOrigin) {
   const scene::Camera originCamera = topCamera(5.0f);
   const RenderedFrame expected = render(atOrigin, originCamera);
   // At 1e5 float resolves 0.012, 1/720 of the scene's 8.6 units: inside the
-  // bound (at 2e5, refused, its shadows broke up into acne).
+  // bound (measured along this direction: acne from 1.5e5, 238 shadowed
+  // pixels for 66; black at 1e7).
   scene::Scene moved = shadowedScene();
   scene::Camera movedCamera = originCamera;
   translate(moved, movedCamera, glm::vec3(1e5f, -6e4f, 8e4f));
@@ -115,7 +138,7 @@ TEST_F(RenderableBoundsTest, SceneMovedToTheBoundRendersAsAtTheOrigin) {
               shadowedActual, differing);
   EXPECT_GT(shadowedExpected, 50u);
   EXPECT_NEAR(double(shadowedActual), double(shadowedExpected), 0.1 * double(shadowedExpected));
-  // Vertices snap to 0.008 (a twentieth of a pixel here): edges may move a pixel.
+  // Vertices snap to 0.012 (a tenth of a pixel here): edges may move a pixel.
   EXPECT_LT(differing, size_t(kSize) * kSize / 20) << differing << " pixels differ";
   writeTestImageOnFailure("moved", actual.image);
   writeTestImageOnFailure("origin", expected.image);
