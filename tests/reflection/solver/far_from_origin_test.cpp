@@ -29,19 +29,33 @@ struct FarSolve {
   double maxErrorSpacings = 0.0;  // |P - exact| in float spacings at the sphere's distance from the origin
 };
 
-// A unit sphere at `offset`, the measurement camera and a shell of vertices
-// moved with it; truth from the float inputs in double (what the solver was given).
-FarSolve solveFarSphere(glm::vec3 offset, SolverKind kind, size_t count) {
-  reflection::Ellipsoid sphere;
-  sphere.center = offset;
-  const auto model = reflection::analyticReflector(sphere, offset);
-  scene::Camera camera = measurementCamera();
-  camera.eye += offset;
-  camera.target += offset;
+// A reflector moved by `offset`, with the measurement camera and a shell of
+// vertices around it moved along.
+struct MovedSetup {
+  reflection::ReflectorModel model;
+  scene::Camera camera;
   std::vector<glm::vec4> cloud;
-  for (const glm::vec4& v : shellCloud(reflection::Ellipsoid{}, count, 1.05f, 3.0f, 31))
-    cloud.emplace_back(glm::vec3(v) + offset, 1.0f);
-  const auto results = solveCloud(model, cloud, kind, camera);
+};
+
+MovedSetup moved(reflection::Ellipsoid shape, glm::vec3 offset, size_t count, float inner, float outer,
+                 uint32_t seed) {
+  MovedSetup setup;
+  setup.camera = measurementCamera();
+  setup.camera.eye += offset;
+  setup.camera.target += offset;
+  for (const glm::vec4& v : shellCloud(shape, count, inner, outer, seed))
+    setup.cloud.emplace_back(glm::vec3(v) + offset, 1.0f);
+  shape.center += offset;
+  setup.model = reflection::analyticReflector(shape, shape.center);
+  return setup;
+}
+
+// A unit sphere at `offset`; truth from the float inputs in double (what the solver was given).
+FarSolve solveFarSphere(glm::vec3 offset, SolverKind kind, size_t count) {
+  const MovedSetup setup = moved(reflection::Ellipsoid{}, offset, count, 1.05f, 3.0f, 31);
+  const scene::Camera& camera = setup.camera;
+  const std::vector<glm::vec4>& cloud = setup.cloud;
+  const auto results = solveCloud(setup.model, cloud, kind, camera);
   const double spacing = floatSpacing(glm::length(offset) + 4.0);
   FarSolve report;
   for (size_t i = 0; i < cloud.size(); ++i) {
@@ -87,20 +101,11 @@ TEST(SolverFarFromOrigin, ConvergesAsAtTheOriginAndRobustHitsTheExactPoint) {
 
 TEST(SolverFarFromOrigin, EveryResultStaysFiniteOnAFarEllipsoid) {
   // A tilted ellipsoid 1e7 from the origin, vertices inside and around it.
-  // Before, many ended max_iterations, some with path length inf.
+  // Before, 1192 of the 4000 ended max_iterations (robust; rh06 253).
   for (SolverKind kind : {SolverKind::Robust, SolverKind::Rh06}) {
-    const glm::vec3 offset(-1e7f, 3e6f, 5e6f);
-    reflection::Ellipsoid e = tiltedEllipsoid();
-    e.center = offset;
-    const auto model = reflection::analyticReflector(e, offset);
-    scene::Camera camera = measurementCamera();
-    camera.eye += offset;
-    camera.target += offset;
-    std::vector<glm::vec4> cloud;
-    for (const glm::vec4& v : shellCloud(tiltedEllipsoid(), 4000, 0.0f, 4.0f, 37))
-      cloud.emplace_back(glm::vec3(v) + offset, 1.0f);
+    const MovedSetup setup = moved(tiltedEllipsoid(), glm::vec3(-1e7f, 3e6f, 5e6f), 4000, 0.0f, 4.0f, 37);
     size_t statuses[SPEC_SOLVER_STATUS_COUNT] = {};
-    for (const auto& r : solveCloud(model, cloud, kind, camera)) {
+    for (const auto& r : solveCloud(setup.model, setup.cloud, kind, setup.camera)) {
       ASSERT_LT(r.status, SPEC_SOLVER_STATUS_COUNT);
       statuses[r.status]++;
       EXPECT_TRUE(std::isfinite(r.pointLength.x) && std::isfinite(r.pointLength.y) &&
@@ -109,7 +114,7 @@ TEST(SolverFarFromOrigin, EveryResultStaysFiniteOnAFarEllipsoid) {
     }
     std::printf("%s: converged %zu, max_iterations %zu, no_reflection %zu, inside %zu, invalid %zu\n",
                 reflection::solverKindName(kind), statuses[0], statuses[1], statuses[2], statuses[3], statuses[4]);
-    EXPECT_LT(statuses[SPEC_SOLVER_MAX_ITERATIONS], cloud.size() / 50) << reflection::solverKindName(kind);
+    EXPECT_LT(statuses[SPEC_SOLVER_MAX_ITERATIONS], setup.cloud.size() / 50) << reflection::solverKindName(kind);
   }
 }
 
