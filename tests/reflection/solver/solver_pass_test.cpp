@@ -137,6 +137,37 @@ TEST_F(SolverPassTest, GpuAgreesWithCpuOnOpenBowl) {
             0u);
 }
 
+TEST_F(SolverPassTest, GpuConvergesFarFromTheOriginAsTheCpuDoes) {
+  // The shared solver works relative to O on the GPU too: a unit sphere 1e5
+  // from the origin converges as at the origin (before: about 30% of the
+  // visible vertices, on both sides).
+  const glm::vec3 offset(1e5f, -5e4f, 2.5e4f);
+  scene::Camera camera = measurementCamera();
+  camera.eye += offset;
+  camera.target += offset;
+  std::vector<glm::vec4> cloud;
+  for (const glm::vec4& v : shellCloud(reflection::Ellipsoid{}, 4000, 1.05f, 3.0f, 41))
+    cloud.emplace_back(glm::vec3(v) + offset, 1.0f);
+  reflection::Ellipsoid sphere;
+  sphere.center = offset;
+  const auto params = reflection::makeSolverParams(reflection::analyticReflector(sphere, offset),
+                                                   reflection::solverView(camera, kImageSize, kImageSize),
+                                                   reflection::SolverOptions{}, uint32_t(cloud.size()));
+  const auto cpu = reflection::solveOnCpu(params, cloud);
+  const auto gpu = reflection::solveOnGpu(ctx(), commandPool(), pass_, params, cloud);
+  size_t cpuConverged = 0, gpuConverged = 0, maxIterations = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    cpuConverged += cpu[i].status == SPEC_SOLVER_CONVERGED;
+    gpuConverged += gpu.results[i].status == SPEC_SOLVER_CONVERGED;
+    maxIterations += gpu.results[i].status == SPEC_SOLVER_MAX_ITERATIONS;
+  }
+  std::printf("1e5 from the origin: converged %zu on the CPU, %zu on the GPU, max_iterations %zu on the GPU\n",
+              cpuConverged, gpuConverged, maxIterations);
+  EXPECT_GT(gpuConverged, cloud.size() / 2);
+  EXPECT_NEAR(double(gpuConverged), double(cpuConverged), 0.001 * double(cloud.size()));
+  EXPECT_LE(maxIterations, cloud.size() / 1000);
+}
+
 TEST_F(SolverPassTest, NonFiniteVerticesAreInvalidOnTheGpu) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<glm::vec4> cloud = {{nan, 0.0f, 2.0f, 1.0f}, {0.0f, 0.0f, 2.0f, 1.0f}};
