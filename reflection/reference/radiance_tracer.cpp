@@ -10,7 +10,8 @@ namespace spec::reference {
 
 float surfaceOffset(const glm::vec3& position, float sceneSize) {
   const float magnitude = std::max({std::abs(position.x), std::abs(position.y), std::abs(position.z)});
-  return 1e-5f * sceneSize + 32.0f * std::numeric_limits<float>::epsilon() * magnitude;
+  const float sceneRelative = 1e-5f * sceneSize + 32.0f * std::numeric_limits<float>::epsilon() * magnitude;
+  return std::min(sceneRelative, 1e-4f * std::max(1.0f, magnitude));
 }
 
 RadianceTracer::RadianceTracer(const scene::Scene& scene, const EmbreeScene& embree,

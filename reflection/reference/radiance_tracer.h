@@ -16,11 +16,11 @@ namespace spec::reference {
 
 // Shadow and reflection rays start this far from the surface along its
 // viewer-side geometric normal, so they do not hit their own surface again:
-// 1e-5 of the scene's size (its bounds' diagonal), so the offset shrinks with
-// a small scene instead of swallowing its shadows, plus 32 float steps
-// (FLT_EPSILON, 1.2e-7, relative) of the point's largest coordinate, the
-// rounding of a hit point far from the origin (Embree's robust hits are a few
-// float steps off).
+// 1e-4 scene units, relative to the point's largest coordinate beyond 1, or,
+// when smaller, 1e-5 of the scene's size (its bounds' diagonal) plus 32 float
+// steps (FLT_EPSILON, 1.2e-7, relative) of that coordinate, so that in a
+// scene a few thousandths across the offset does not swallow its shadows;
+// Embree's robust hit points are a few float steps off.
 float surfaceOffset(const glm::vec3& position, float sceneSize);
 
 class RadianceTracer {
