@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -76,7 +78,29 @@ float widened(float tanHalf, const ShadowSettings& settings) {
   return tanHalf * resolution / (resolution - 2.0f * marginTexels(settings));
 }
 
+std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", value);
+  return text;
+}
+
 }  // namespace
+
+void checkRenderableBounds(glm::vec3 boundsMin, glm::vec3 boundsMax) {
+  // In double: the bounds' size may overflow float.
+  const glm::dvec3 lo(boundsMin), hi(boundsMax);
+  const glm::dvec3 magnitude = glm::max(glm::abs(lo), glm::abs(hi));
+  const double farthest = std::max({magnitude.x, magnitude.y, magnitude.z});
+  if (!(farthest <= double(kMaxRenderCoordinate)))
+    fail("scene bounds", "coordinates up to " + scientific(farthest) + " exceed what float32 can render (|x| <= " +
+                             scientific(kMaxRenderCoordinate) + ")");
+  const double size = glm::length(hi - lo);
+  const double spacing = farthest * double(std::numeric_limits<float>::epsilon());
+  if (size > 0.0 && spacing > size / kMinRenderFeatures)
+    fail("scene bounds", "at " + scientific(farthest) + " from the origin float32 resolves " + scientific(spacing) +
+                             ", more than 1/" + scientific(kMinRenderFeatures) + " of the scene's size " +
+                             scientific(size) + " (move the scene towards the origin)");
+}
 
 ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::vec3 boundsMin,
                        glm::vec3 boundsMax, const ShadowSettings& settings) {
@@ -84,6 +108,7 @@ ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::ve
     fail("shadow settings", "resolution " + std::to_string(settings.resolution) + " below 16");
   if (settings.filterRadius > 4)
     fail("shadow settings", "filter radius " + std::to_string(settings.filterRadius) + " over 4");
+  checkRenderableBounds(boundsMin, boundsMax);
 
   ShadowPlan plan;
   for (const gpu_shared::LightData& light : lights) {
