@@ -4,8 +4,10 @@ specular_add_test(specular_passes_tests
   SOURCES
     gpu_passes_test.cpp
     image_diff_test.cpp
+    pass_guard_test.cpp
     passes_unit_test.cpp
     passes_scenes.cpp
+    pixel_masks.cpp
     tolerances.cpp
   LIBS specular_reflection_passes specular_reference specular_image specular_test_support
        nlohmann_json::nlohmann_json

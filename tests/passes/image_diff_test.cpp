@@ -13,6 +13,7 @@
 #include "reflection/passes/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/passes/passes_scenes.h"
+#include "tests/passes/pixel_masks.h"
 #include "tests/passes/tolerances.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
@@ -32,18 +33,6 @@ TestScene sceneNamed(const std::string& name) {
   if (name == "two_mirrors") return twoMirrorsScene();
   if (name == "teapot") return teapotScene();
   return bowlScene();
-}
-
-image::Mask both(const image::Mask& a, const image::Mask& b) {
-  image::Mask m = a;
-  for (size_t i = 0; i < m.values.size(); ++i) m.values[i] = a.values[i] && b.values[i];
-  return m;
-}
-
-uint64_t count(const image::Mask& m) {
-  uint64_t n = 0;
-  for (uint8_t v : m.values) n += v != 0;
-  return n;
 }
 
 TEST_P(ReflectionImageTest, ExactMatchesReferenceAndBeatsEnvMap) {

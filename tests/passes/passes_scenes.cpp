@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -80,6 +81,37 @@ Mesh makeBowl(float radius, uint32_t segments, uint32_t rings) {
   }
   return bowl;
 }
+
+// A sphere of radius `radius` with a smooth horn towards unit direction `tip`:
+// r(d) = radius (1 + height exp(-(1 - d.tip) / width)), star-shaped around its
+// centre (r > 0) and not convex, so the horn hides part of the sphere behind it.
+struct HornedSphere {
+  float radius = 1.0f;
+  float height = 0.5f;
+  float width = 0.03f;  // 1 - cos of the horn's angular radius, about
+  glm::vec3 tip{0.0f, 1.0f, 0.0f};
+
+  float bump(glm::vec3 d) const { return height * std::exp(-(1.0f - glm::dot(d, tip)) / width); }
+  glm::vec3 point(glm::vec3 d) const { return radius * (1.0f + bump(d)) * d; }
+  // The surface F(x) = |x| - r(x / |x|) = 0 has the normal d - grad_s r / r,
+  // grad_s r = radius bump(d) (tip - (d.tip) d) / width, the gradient of r on
+  // the unit sphere.
+  glm::vec3 normal(glm::vec3 d) const {
+    const float r = radius * (1.0f + bump(d));
+    const glm::vec3 gradient = radius * bump(d) * (tip - glm::dot(d, tip) * d) / width;
+    return glm::normalize(d - gradient / r);
+  }
+  // A unit UV sphere's vertices moved along their directions.
+  Mesh mesh(uint32_t segments, uint32_t rings) const {
+    Mesh m = scene::makeUvSphere(1.0f, segments, rings);
+    for (scene::Vertex& v : m.vertices) {
+      const glm::vec3 d = glm::normalize(v.position);
+      v.position = point(d);
+      v.normal = normal(d);
+    }
+    return m;
+  }
+};
 
 }  // namespace
 
@@ -191,6 +223,62 @@ TestScene bowlScene() {
   t.reflectors = {reflection::reflectorSetup(
       s, surface,
       reflection::analyticReflector(sphere, center, reflection::MirrorSide::Inside))};
+  return t;
+}
+
+TestScene occludedMirrorScene() {
+  TestScene t = contactScene();
+  t.name = "occluded_mirror";
+  // Halfway between the eye and the mirror's centre, a little to the left.
+  addMeshInstance(t.scene, "pillar", scene::makeBox({0.1f, 1.2f, 0.1f}),
+      addMaterial(t.scene, {0.2f, 0.25f, 0.8f}, 0.0f, 0.6f), at({-0.25f, 1.2f, 2.1f}));
+  return t;
+}
+
+TestScene selfOccludingScene() {
+  TestScene t{"self_occluding", baseScene(), {}, {}};
+  Scene& s = t.scene;
+  const glm::vec3 center(0.0f, 1.2f, 0.0f);
+  t.camera = lookAt(center + glm::vec3(0.6f, 0.4f, 3.9f), center, 35.0f);
+  // Directions from the centre, by their angle above the eye's direction in
+  // the plane of the eye and the vertical: the horn at 35 degrees hides the
+  // sphere from about 63 to 78 degrees, which still faces the eye (the
+  // sphere's horizon seen from 4 m lies at 78 degrees).
+  const glm::vec3 towardsEye = glm::normalize(t.camera.eye - center);
+  const glm::vec3 up = glm::normalize(glm::vec3(0, 1, 0) - towardsEye.y * towardsEye);
+  const auto above = [&](float degrees) {
+    return std::cos(glm::radians(degrees)) * towardsEye + std::sin(glm::radians(degrees)) * up;
+  };
+  HornedSphere shape;
+  shape.radius = 0.8f;
+  shape.height = 0.6f;
+  shape.tip = above(35.0f);
+  Instance& mirror = addMeshInstance(s, "horned mirror", shape.mesh(160, 80), mirrorMaterial(s),
+                                     at(center));
+  mirror.reflector = scene::Reflector{scene::ReflectorShape::Mesh, center};
+  addMeshInstance(s, "box", scene::makeBox(glm::vec3(0.25f), 4),
+      addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f), at({1.3f, 0.25f, 0.9f}));
+  // The last instance: a decal 2 mm above the hidden part (64 to 77 degrees,
+  // 30 degrees to either side), following the surface. Its reflection lies
+  // right under it: a reflection point moves away from V's foot by about the
+  // height times the tangent of the angle of incidence, a centimetre here
+  // (an object a few centimetres off the hidden part is seen, at these
+  // grazing angles, on the horn's own back).
+  Mesh decal = scene::makePlane(1.0f, 16);
+  const glm::vec3 side = glm::normalize(glm::cross(up, towardsEye));
+  for (scene::Vertex& v : decal.vertices) {
+    const float a = glm::radians(70.5f + 13.0f * v.position.z);
+    const float b = glm::radians(30.0f * v.position.x);
+    const glm::vec3 d = std::cos(b) * (std::cos(a) * towardsEye + std::sin(a) * up) + std::sin(b) * side;
+    v.normal = shape.normal(d);
+    v.position = shape.point(d) + 0.002f * v.normal;
+  }
+  // Glowing: what the mirror reflects of it is its side towards the mirror,
+  // which no light reaches.
+  const uint32_t glow = addMaterial(s, {0.95f, 0.75f, 0.1f}, 0.0f, 0.5f);
+  s.materials[glow].emissive = glm::vec3(2.0f, 1.5f, 0.2f);
+  addMeshInstance(s, "hidden decal", std::move(decal), glow, at(center));
+  useDefaultSetups(t);
   return t;
 }
 

@@ -33,6 +33,16 @@ TestScene hiddenBackScene();
 // with a small sphere near its bottom (near zone) and a
 // box beyond its centre of curvature (far zone) (paper section 4.4, figure 11).
 TestScene bowlScene();
+// The contact scene with a pillar standing between the eye and the mirror,
+// hiding a vertical band of it: the pillar is the scene's last instance, so
+// contactScene() is the same view without it.
+TestScene occludedMirrorScene();
+// A mirror sphere with a smooth horn (a star-shaped mesh reflector, not
+// convex) pointing a little above the eye, and a glowing decal lying just
+// above the part of the sphere that the horn hides: the decal's reflection
+// lies there, where the eye cannot see it (the reflector occludes itself).
+// The decal is the scene's last instance.
+TestScene selfOccludingScene();
 // Two mirror spheres side by side with a box between them: each reflector gets
 // its own mask, solve and passes, and each shows the other (with its direct
 // shading only, after the one bounce both renderers follow).

@@ -55,6 +55,10 @@ Tolerances loadTolerances() {
 
 double cpuTwinMeanAbsErrorMax() { return valueAt(readFile(), "cpu_twin_mae_max"); }
 
+double passGuardBound(const std::string& name) {
+  return valueAt(readFile(), "pass_guards/" + name);
+}
+
 SceneTolerance sceneTolerance(const std::string& scene) {
   const nlohmann::json json = readFile();
   SceneTolerance t;

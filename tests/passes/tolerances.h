@@ -20,6 +20,9 @@ struct Tolerances {
 // Throws spec::Error naming the file and the entry when it is missing or malformed.
 Tolerances loadTolerances();
 SceneTolerance sceneTolerance(const std::string& scene);
+// A bound of the tests that each need one pass (pass_guard_test.cpp), under
+// "pass_guards" in the file.
+double passGuardBound(const std::string& name);
 // MAE between the exact images solved by the CPU twin and by the compute pass.
 double cpuTwinMeanAbsErrorMax();
 
