@@ -145,23 +145,34 @@ bool isClosedMesh(const scene::Mesh& mesh) {
   const float tolerance = std::max(1.0e-6f * glm::length(hi - lo), 1.0e-12f);
   const std::vector<uint32_t> welded = weldedIds(mesh.vertices, lo, tolerance);
 
-  // Each directed edge must occur once, and its reverse once.
+  // Each directed edge must occur once, and its reverse once. A triangle
+  // with two welded corners has no area: it covers no pixel and bounds
+  // nothing, so it is left out (UV spheres as most exporters write them have
+  // a row of those at each pole).
   std::unordered_map<uint64_t, int> directed;
   auto key = [](uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; };
+  double signedVolume = 0.0;  // six times the enclosed volume, relative to lo
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const uint32_t corner[3] = {welded[mesh.indices[t]], welded[mesh.indices[t + 1]],
                                 welded[mesh.indices[t + 2]]};
+    if (corner[0] == corner[1] || corner[1] == corner[2] || corner[2] == corner[0]) continue;
     for (int e = 0; e < 3; ++e) {
       const uint32_t a = corner[e], b = corner[(e + 1) % 3];
-      if (a == b) return false;
       if (++directed[key(a, b)] > 1) return false;
     }
+    const glm::dvec3 p0 = glm::dvec3(mesh.vertices[mesh.indices[t]].position - lo);
+    const glm::dvec3 p1 = glm::dvec3(mesh.vertices[mesh.indices[t + 1]].position - lo);
+    const glm::dvec3 p2 = glm::dvec3(mesh.vertices[mesh.indices[t + 2]].position - lo);
+    signedVolume += glm::dot(p0, glm::cross(p1, p2));
   }
+  if (directed.empty()) return false;
   for (const auto& [edge, count] : directed) {
     if (directed.find(key(uint32_t(edge & 0xffffffffu), uint32_t(edge >> 32))) == directed.end())
       return false;
   }
-  return true;
+  // Counter-clockwise front faces enclose a positive volume. An inside-out
+  // mesh would lose its visible side to back-face culling, so it counts as open.
+  return signedVolume > 0.0;
 }
 
 PackedScene packScene(const scene::Scene& scene) {

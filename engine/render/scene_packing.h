@@ -52,7 +52,9 @@ PackedScene packScene(const scene::Scene& scene);
 
 // Whether every edge is shared by exactly two triangles with opposite
 // orientation, after welding vertices with identical positions (so uv seams
-// do not open a mesh). Degenerate triangles make a mesh open.
+// do not open a mesh). Triangles with two welded corners (no area) are left
+// out; a closed mesh whose faces point inwards (negative enclosed volume)
+// counts as open, so that culling never hides its visible side.
 bool isClosedMesh(const scene::Mesh& mesh);
 
 }  // namespace spec::render

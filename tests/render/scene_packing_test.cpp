@@ -1,5 +1,7 @@
 // The CPU side of the renderer: scene checks and packing, closed-mesh
 // detection, shadow frusta and the per-frame constants. No device needed.
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "engine/base/error.h"
@@ -9,6 +11,7 @@
 #include "engine/scene/light_data.h"
 #include "engine/scene/procedural.h"
 #include "tests/render/render_fixture.h"
+#include "tests/support/exporter_meshes.h"
 
 namespace spec::render::testing {
 namespace {
@@ -87,6 +90,18 @@ TEST(ScenePacking, ClosedMeshDetection) {
   EXPECT_FALSE(isClosedMesh(scene::makePlane(1.0f, 2)));
   scene::Mesh box = scene::makeBox(glm::vec3(1.0f));
   box.indices.resize(box.indices.size() - 3);  // one triangle missing
+  EXPECT_FALSE(isClosedMesh(box));
+}
+
+TEST(ScenePacking, ZeroAreaPoleTrianglesKeepASphereClosed) {
+  // An exported UV sphere's pole rows: two corners on the pole, no area.
+  EXPECT_TRUE(isClosedMesh(spec::testing::exporterUvSphere(1.0f, 16, 8)));
+}
+
+TEST(ScenePacking, AnInsideOutClosedMeshCountsAsOpen) {
+  // Clockwise front faces: back-face culling would hide the visible side.
+  scene::Mesh box = scene::makeBox(glm::vec3(1.0f));
+  for (size_t t = 0; t + 2 < box.indices.size(); t += 3) std::swap(box.indices[t + 1], box.indices[t + 2]);
   EXPECT_FALSE(isClosedMesh(box));
 }
 

@@ -11,6 +11,7 @@
 #include "reflection/passes/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/passes/passes_scenes.h"
+#include "tests/support/exporter_meshes.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
 
@@ -40,10 +41,23 @@ passes_test::TestScene mirrorSphereScene() {
   return t;
 }
 
+// The same with the sphere as exporters write it: zero-area triangles at the
+// poles. They once made the mesh count as open, so the cube map, captured from
+// inside the unculled sphere, showed only its dark inner face: the reflector
+// was black with or without parallax, and both images were byte-identical.
+passes_test::TestScene exportedMirrorSphereScene() {
+  passes_test::TestScene t = mirrorSphereScene();
+  t.name = "exported_mirror_sphere";
+  for (const scene::Instance& instance : t.scene.instances)
+    if (instance.reflector) t.scene.meshes[instance.mesh] = exporterUvSphere(1.0f, 64, 32);
+  return t;
+}
+
 TEST_F(OpenSceneParallaxTest, ParallaxChangesTheImageAndImprovesTheFloorsReflection) {
   // Mirror spheres on a floor with no walls: the box (the scene's bounds) is
   // the floor's extent and the sphere's height.
-  for (const passes_test::TestScene& t : {passes_test::contactScene(), mirrorSphereScene()}) {
+  for (const passes_test::TestScene& t :
+       {passes_test::contactScene(), mirrorSphereScene(), exportedMirrorSphereScene()}) {
     const reflection::ReflectionFrame plain = envMap(t, false);
     const reflection::ReflectionFrame corrected = envMap(t, true);
 
