@@ -1,7 +1,7 @@
 #pragma once
-// Single Embree 3 rays from glm vectors, for the two places that trace meshes on
-// the CPU: the reference renderer and the mesh reflector's cube-map builder.
-// Header-only; users link Embree themselves.
+// Single Embree 3 rays from glm vectors, for the reference renderer (the
+// module's own CPU rays, in the mesh cube-map builder, use
+// reflection/solver/triangle_bvh.h). Header-only; users link Embree themselves.
 #include <embree3/rtcore.h>
 #include <glm/glm.hpp>
 

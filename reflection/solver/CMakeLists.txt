@@ -11,8 +11,9 @@ add_library(specular_solver
   scene_solve.cpp
   solver_options.cpp
   solver_pass.cpp
+  triangle_bvh.cpp
 )
 target_link_libraries(specular_solver
   PUBLIC specular_scene specular_reflector_shape specular_shader_shared specular_gpu
-  PRIVATE specular_shaders embree
+  PRIVATE specular_shaders
 )

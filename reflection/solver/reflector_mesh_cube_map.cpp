@@ -1,16 +1,13 @@
-// buildCubeMapFromMesh: r and grad r of a star-shaped mesh, by one Embree ray
-// from O through every texel centre.
+// buildCubeMapFromMesh: r and grad r of a star-shaped mesh, by one ray from O
+// through every texel centre (triangle_bvh.h: no Embree in the module).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include <embree3/rtcore.h>
-
 #include "engine/base/error.h"
-#include "engine/gpu/scope_exit.h"
-#include "reflection/shape/embree_ray.h"
 #include "reflection/solver/reflector_cube_map.h"
+#include "reflection/solver/triangle_bvh.h"
 
 namespace spec::reflection {
 namespace {
@@ -19,30 +16,6 @@ std::string describe(const glm::vec3& d) {
   char text[96];
   std::snprintf(text, sizeof(text), "(%.4f, %.4f, %.4f)", d.x, d.y, d.z);
   return text;
-}
-
-struct Hit {
-  bool found = false;
-  float t = 0.0f;
-  uint32_t triangle = 0;
-  float u = 0.0f, v = 0.0f;
-  glm::vec3 geometricNormal{0.0f};
-};
-
-Hit castRay(RTCScene scene, const glm::vec3& origin, const glm::vec3& direction, float tNear) {
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  RTCRayHit query = makeEmbreeRayHit(origin, direction, tNear, INFINITY);
-  rtcIntersect1(scene, &context, &query);
-  Hit hit;
-  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  hit.found = true;
-  hit.t = query.ray.tfar;
-  hit.triangle = query.hit.primID;
-  hit.u = query.hit.u;
-  hit.v = query.hit.v;
-  hit.geometricNormal = glm::vec3(query.hit.Ng_x, query.hit.Ng_y, query.hit.Ng_z);
-  return hit;
 }
 
 }  // namespace
@@ -63,36 +36,17 @@ ReflectorCubeMap buildCubeMapFromMesh(const scene::Scene& scene, uint32_t instan
   // World-space positions and normals of the instance.
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(instance.transform)));
   std::vector<glm::vec3> normals(mesh.vertices.size());
-  RTCDevice device = rtcNewDevice(nullptr);
-  if (!device) fail("embree", "cannot create a device");
-  RTCScene rtScene = rtcNewScene(device);
-  const gpu::ScopeExit release([&] {
-    rtcReleaseScene(rtScene);
-    rtcReleaseDevice(device);
-  });
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* positions = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                3 * sizeof(float), mesh.vertices.size()));
+  std::vector<glm::vec3> positions(mesh.vertices.size());
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const glm::vec3 p = glm::vec3(instance.transform * glm::vec4(mesh.vertices[i].position, 1.0f));
-    positions[3 * i] = p.x;
-    positions[3 * i + 1] = p.y;
-    positions[3 * i + 2] = p.z;
+    positions[i] = glm::vec3(instance.transform * glm::vec4(mesh.vertices[i].position, 1.0f));
     normals[i] = normalMatrix * mesh.vertices[i].normal;
   }
-  auto* triangles = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(uint32_t), mesh.indices.size() / 3));
-  std::copy(mesh.indices.begin(), mesh.indices.end(), triangles);
-  rtcSetSceneFlags(rtScene, RTC_SCENE_FLAG_ROBUST);
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(rtScene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(rtScene);
+  const TriangleBvh bvh(std::move(positions), mesh.indices);
 
   return fillCubeMap(faceSize, origin, [&](const glm::vec3& d) {
-    const Hit hit = castRay(rtScene, origin, d, 0.0f);
+    const TriangleHit hit = bvh.intersect(origin, d, 0.0f, INFINITY);
     if (!hit.found) fail(instance.name, "the ray from O towards " + describe(d) + " misses the mesh: O is not enclosed");
-    if (castRay(rtScene, origin, d, hit.t * (1.0f + 1e-4f) + 1e-6f).found)
+    if (bvh.intersect(origin, d, hit.t * (1.0f + 1e-4f) + 1e-6f, INFINITY).found)
       fail(instance.name, "not star-shaped around O: the ray towards " + describe(d) + " meets the surface twice");
     // Smooth normal from the vertex normals; the facet's where they are unusable.
     const uint32_t* corner = &mesh.indices[3 * size_t(hit.triangle)];

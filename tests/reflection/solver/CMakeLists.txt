@@ -6,6 +6,7 @@ specular_add_test(specular_solver_tests
     scene_solve_test.cpp
     solver_pass_test.cpp
     stress_test.cpp
+    triangle_bvh_test.cpp
     vertex_clouds.cpp
   LIBS specular_solver specular_test_support
 )
