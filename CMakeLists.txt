@@ -26,19 +26,47 @@ if(SPECULAR_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# What to build. A host engine that only wants the reflection module turns all
+# three off and needs neither Embree, OpenEXR, GTest nor Google Benchmark:
+#   cmake -S . -B build -DSPECULAR_BUILD_TESTS=OFF -DSPECULAR_BUILD_REFERENCE=OFF \
+#         -DSPECULAR_BUILD_SAMPLES=OFF && cmake --install build --prefix DIR
+option(SPECULAR_BUILD_REFERENCE "Build the Embree CPU reference renderer (needs Embree)" ON)
+option(SPECULAR_BUILD_SAMPLES
+       "Build the specular tool, the benchmarks and the integration host (need the reference, OpenEXR, Google Benchmark)" ON)
+option(SPECULAR_BUILD_TESTS "Build the test suite (needs the reference, the samples and GTest)" ON)
+if(SPECULAR_BUILD_SAMPLES AND NOT SPECULAR_BUILD_REFERENCE)
+  message(FATAL_ERROR "SPECULAR_BUILD_SAMPLES=ON needs SPECULAR_BUILD_REFERENCE=ON "
+                      "(the specular tool renders the Embree reference)")
+endif()
+if(SPECULAR_BUILD_TESTS AND NOT (SPECULAR_BUILD_SAMPLES AND SPECULAR_BUILD_REFERENCE))
+  message(FATAL_ERROR "SPECULAR_BUILD_TESTS=ON needs SPECULAR_BUILD_SAMPLES=ON and "
+                      "SPECULAR_BUILD_REFERENCE=ON (the tests compare with the reference and run the tool)")
+endif()
+# engine/image and engine/render serve the tool and the tests, not the module.
+set(SPECULAR_BUILD_ENGINE_HOSTS OFF)
+if(SPECULAR_BUILD_SAMPLES OR SPECULAR_BUILD_TESTS)
+  set(SPECULAR_BUILD_ENGINE_HOSTS ON)
+endif()
+
 # Every dependency comes from Debian's packages; see third_party_notes/.
 find_package(Vulkan 1.3 REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
-find_package(OpenEXR CONFIG REQUIRED)
-find_package(embree 3 CONFIG REQUIRED)
-find_package(GTest CONFIG REQUIRED)
-find_package(benchmark CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+if(SPECULAR_BUILD_REFERENCE)
+  find_package(embree 3 CONFIG REQUIRED)
+endif()
+if(SPECULAR_BUILD_ENGINE_HOSTS)
+  find_package(OpenEXR CONFIG REQUIRED)
+  find_package(benchmark CONFIG REQUIRED)
+endif()
+if(SPECULAR_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
 
 include(cmake/SpecularShaders.cmake)
 enable_testing()
@@ -46,5 +74,9 @@ enable_testing()
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(reflection)
-add_subdirectory(samples)
-add_subdirectory(tests)
+if(SPECULAR_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+if(SPECULAR_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
