@@ -1,0 +1,552 @@
+/*
+ * specular/reflections.h: the public API of the specular reflection module.
+ *
+ * Accurate specular reflections on curved reflectors (Roger, Holzschuch,
+ * Sillion, EG 2006) recorded into a host engine's own Vulkan 1.3 frame: for
+ * every vertex V of every instance the host draws and every reflector, the
+ * module solves on the GPU for the point P of the reflector where the optical
+ * path |EP| + |PV| is extremal, draws the reflected scene at those points and
+ * adds it to the reflector's pixels of the host's colour target.
+ *
+ * A plain C99 header (it compiles as C++ too): any engine, any language with
+ * a C FFI can call it, and no C++ type crosses the boundary. It depends only on
+ * the Vulkan headers.
+ *
+ * What a host does, in order:
+ *   1. specularQueryRequirements(instance, physicalDevice) before creating the
+ *      device; enable what it lists (specularEnableRequiredFeatures helps).
+ *   2. specularCreateContext on its own device, with its frames in flight (N)
+ *      and its target formats.
+ *   3. specularCreateMesh for each vertex/index buffer pair it draws (buffers
+ *      by reference, never copied); specularCreateReflectorShape once per
+ *      reflector shape (an analytic sphere/ellipsoid, or a mesh whose cube map
+ *      of r(d) is built then, not when it moves).
+ *   4. Every frame, after its opaque pass wrote colour and the mask source
+ *      (depth or an id image), and after waiting for the fence of the frame
+ *      slot it reuses: specularRecordFrame(ctx, cmd, &frame) with this frame's
+ *      camera, instances, reflectors, lights and shadow maps. Then it submits.
+ *   5. At the end: wait for the device to be idle, destroy meshes, shapes and
+ *      the context.
+ *
+ * Thread safety: specularGetVersion, specularResultName,
+ * specularQueryRequirements and specularEnableRequiredFeatures may be called
+ * from any thread at any time. Every call that takes a SpecularContext (or an
+ * object created from it) must be externally synchronized on that context, as
+ * Vulkan requires for a VkCommandPool: one thread at a time per context.
+ * Different contexts are independent. The command buffer passed to a call
+ * must be in the recording state and externally synchronized as Vulkan says.
+ *
+ * Errors: every call returns a SpecularResult; nothing throws across the
+ * boundary. On failure the outputs are left null/zero, nothing was recorded
+ * into a command buffer that the host must undo (a failed
+ * specularRecordFrame records nothing), and the log callback (if any) gets one
+ * line naming the input and the problem.
+ *
+ * ---------------------------------------------------------------------------
+ * Conventions
+ * ---------------------------------------------------------------------------
+ * - Matrices: float[16], column-major (GLM's memory layout, element [c*4 + r]
+ *   is column c, row r), acting on column vectors (p' = M * p).
+ * - Clip space: Vulkan's: x right, y down in the framebuffer, depth 0 at the
+ *   near plane and 1 at the far plane (GLM with GLM_FORCE_DEPTH_ZERO_TO_ONE
+ *   and a projection whose [1][1] is negated, or any equivalent). Reversed Z
+ *   (near = 1) is not supported by this version: specularRecordFrame returns
+ *   SPECULAR_ERROR_INVALID_ARGUMENT when the projection maps the near plane
+ *   beyond the far one.
+ * - Projection: perspective (a pinhole camera); the solver's stopping rule
+ *   measures steps in pixels from projection[0], projection[5] and the extent.
+ * - Units: world units are the host's; lights are KHR_lights_punctual (point
+ *   and spot intensity in candela, directional in lux), radiance is linear.
+ * - Depth direction of the host's depth image (mask source DEPTH): smaller is
+ *   nearer, as its own LESS / LESS_OR_EQUAL depth test wrote it.
+ * - Transforms: an instance's objectToWorld may be any invertible affine
+ *   matrix. A reflector's objectToWorld must be a similarity (rotation,
+ *   translation, one uniform positive scale, no mirroring): the solver works in
+ *   the reflector's own space, where its shape (and a mesh's cube map) was
+ *   described. A non-uniformly scaled analytic reflector is an ellipsoid:
+ *   give its radii in the shape instead.
+ *
+ * ---------------------------------------------------------------------------
+ * Inputs and outputs of specularRecordFrame (the GPU resources it touches)
+ * ---------------------------------------------------------------------------
+ * Resource           | R/W | layout on entry = on exit        | first/last stage and access     | usage flags the host must set
+ * -------------------+-----+----------------------------------+---------------------------------+------------------------------
+ * mesh vertex buffer | R   | (buffer)                         | COMPUTE_SHADER, VERTEX_SHADER:  | STORAGE_BUFFER
+ *                    |     |                                  | SHADER_STORAGE_READ             |
+ * mesh index buffer  | R   | (buffer)                         | COMPUTE_SHADER, VERTEX_SHADER:  | STORAGE_BUFFER
+ *                    |     |                                  | SHADER_STORAGE_READ             |
+ * colour target      | R+W | COLOR_ATTACHMENT_OPTIMAL         | COLOR_ATTACHMENT_OUTPUT:        | COLOR_ATTACHMENT; the format
+ *                    |     |   (both)                         | COLOR_ATTACHMENT_READ|WRITE     | needs COLOR_ATTACHMENT_BLEND
+ * mask: depth image  | R   | SHADER_READ_ONLY_OPTIMAL or      | FRAGMENT_SHADER:                | SAMPLED; a view of the depth
+ *                    |     |   DEPTH_(STENCIL_)READ_ONLY_OPT. | SHADER_SAMPLED_READ             | aspect only
+ * mask: id image     | R   | SHADER_READ_ONLY_OPTIMAL or      | FRAGMENT_SHADER:                | SAMPLED; R32_UINT
+ *                    |     |   GENERAL                        | SHADER_SAMPLED_READ             |
+ * shadow-map array   | R   | SHADER_READ_ONLY_OPTIMAL or      | FRAGMENT_SHADER:                | SAMPLED; a 2D-array view of
+ *                    |     |   DEPTH_(STENCIL_)READ_ONLY_OPT. | SHADER_SAMPLED_READ             | the depth aspect
+ * base colour images | R   | SHADER_READ_ONLY_OPTIMAL         | FRAGMENT_SHADER:                | SAMPLED
+ *                    |     |                                  | SHADER_SAMPLED_READ             |
+ * results copy dst   | W   | (buffer, specularCmdCopySolver-  | COPY: TRANSFER_WRITE            | TRANSFER_DST
+ *                    |     |   Results only)                  |                                 |
+ *
+ * Synchronization at the boundary: before specularRecordFrame, the host makes
+ * its writes visible to the first stage/access above (e.g. its colour writes
+ * to COLOR_ATTACHMENT_OUTPUT read|write, its depth writes to FRAGMENT_SHADER
+ * sampled reads, with the layout change that the table's entry layout needs;
+ * the host's vertex-buffer writes, if it animates them on the GPU, to
+ * COMPUTE_SHADER and VERTEX_SHADER storage reads). After it, the host
+ * synchronizes its next use against the last stage/access above (colour:
+ * COLOR_ATTACHMENT_OUTPUT writes). The module never changes the layout of a
+ * host image and leaves every host image in the layout it received.
+ * Everything else (solver results, compacted indices, the reflected-radiance
+ * image, the module's depth-stencil, per-frame uniform data) is the module's
+ * own, ringed per frame slot, and synchronized inside the recorded commands.
+ *
+ * Vertex data: positions (and normals, and optional uv) are read as 32-bit
+ * floats at byte offset `offset + vertex * stride + attributeOffset` of the
+ * buffer, so offsets and strides must be multiples of 4. Indices are triangle
+ * lists, UINT32 or UINT16 (UINT16 index data must start at a multiple of 4
+ * bytes).
+ *
+ * The reflector mask (where the reflection may be painted) comes from what
+ * the host's opaque pass already produced; SpecularMaskSource picks which:
+ *   - SPECULAR_MASK_SOURCE_DEPTH: the host's depth image. The module redraws
+ *     the reflector and keeps its fragments whose linear view depth is within
+ *     SpecularFrameDesc::maskDepthTolerance (relative) of the host's depth at
+ *     that pixel: the host's hidden-surface removal decides, at the price of a
+ *     band of at most a pixel or two where another surface touches the
+ *     reflector within the tolerance. Every host has a depth buffer.
+ *   - SPECULAR_MASK_SOURCE_ID_IMAGE: an R32_UINT image the host writes (an
+ *     object-id or G-buffer target); the reflector's pixels hold its
+ *     SpecularReflector::maskId. Exact, for hosts that have one.
+ *
+ * Frames in flight: the context is created with N frame slots. Each
+ * specularRecordFrame names a slot in [0, N); the host guarantees that the GPU
+ * has finished the last frame recorded with that slot (it waited on that
+ * frame's fence), exactly as it does for its own per-frame resources. Per-slot
+ * resources (results, compaction, images, descriptor sets, instance and light
+ * data) are then rewritten; nothing another slot uses is touched. Objects the
+ * host destroys (meshes, shapes) are released only after every slot has been
+ * recorded once more, or at specularDestroyContext. Resizing: a frame whose
+ * extent differs from the slot's last one recreates that slot's images; no call
+ * is needed.
+ */
+#ifndef SPECULAR_REFLECTIONS_H_
+#define SPECULAR_REFLECTIONS_H_
+
+#if !defined(VULKAN_H_) && !defined(VULKAN_CORE_H_)
+#include <vulkan/vulkan.h>
+#endif
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ----------------------------------------------------------------- version */
+
+#define SPECULAR_MAKE_VERSION(major, minor, patch) \
+  ((((uint32_t)(major)) << 22) | (((uint32_t)(minor)) << 12) | ((uint32_t)(patch)))
+#define SPECULAR_VERSION_MAJOR(version) ((uint32_t)(version) >> 22)
+#define SPECULAR_VERSION_MINOR(version) (((uint32_t)(version) >> 12) & 0x3FFu)
+#define SPECULAR_VERSION_PATCH(version) ((uint32_t)(version)&0xFFFu)
+
+/* The version of this header. A library with the same major version and a
+ * minor version at least this one accepts every struct of this header. */
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 1, 0)
+
+/* The version of the library actually linked. Thread-safe. */
+uint32_t specularGetVersion(void);
+
+/* ------------------------------------------------------------------ results */
+
+typedef enum SpecularResult {
+  SPECULAR_SUCCESS = 0,
+  SPECULAR_ERROR_INVALID_ARGUMENT = -1,     /* a null, out-of-range or inconsistent input */
+  SPECULAR_ERROR_UNSUPPORTED_DEVICE = -2,   /* the device lacks a requirement (the log says which) */
+  SPECULAR_ERROR_UNSUPPORTED_FORMAT = -3,   /* a host format lacks a needed format feature */
+  SPECULAR_ERROR_OUT_OF_HOST_MEMORY = -4,
+  SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY = -5,
+  SPECULAR_ERROR_VULKAN = -6,               /* another Vulkan call failed (the log names it) */
+  SPECULAR_ERROR_STRUCT_VERSION = -7,       /* an unknown sType or a structSize too small */
+  SPECULAR_ERROR_NOT_STAR_SHAPED = -8,      /* a mesh reflector is not star-shaped around O */
+  SPECULAR_ERROR_NOT_IMPLEMENTED = -9,      /* a valid request this version does not do */
+  SPECULAR_ERROR_INTERNAL = -10
+} SpecularResult;
+
+/* A static English name ("SPECULAR_ERROR_INVALID_ARGUMENT"). Thread-safe. */
+const char* specularResultName(SpecularResult result);
+
+/* ------------------------------------------------------------------ logging */
+
+typedef enum SpecularLogLevel {
+  SPECULAR_LOG_ERROR = 0,  /* the reason of a failed call */
+  SPECULAR_LOG_WARNING = 1,
+  SPECULAR_LOG_INFO = 2
+} SpecularLogLevel;
+
+/* One line, no trailing newline, valid during the call only. Called on the
+ * thread of the API call that logs. */
+typedef void (*PFN_specularLog)(SpecularLogLevel level, const char* message, void* userData);
+
+/* ---------------------------------------------------------- struct versions */
+
+/* Every description struct starts with sType and structSize (sizeof the
+ * struct as the host compiled it). Set both; a library rejects an unknown
+ * sType or a structSize smaller than its first version of the struct with
+ * SPECULAR_ERROR_STRUCT_VERSION, and reads only structSize bytes (fields added
+ * later are zero, their default, for an older host). */
+typedef enum SpecularStructType {
+  SPECULAR_STRUCT_TYPE_REQUIREMENTS = 1,
+  SPECULAR_STRUCT_TYPE_CONTEXT_DESC = 2,
+  SPECULAR_STRUCT_TYPE_MESH_DESC = 3,
+  SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC = 4,
+  SPECULAR_STRUCT_TYPE_FRAME_DESC = 5,
+  SPECULAR_STRUCT_TYPE_FRAME_STATS = 6
+} SpecularStructType;
+
+/* ------------------------------------------------------------------ handles */
+
+typedef struct SpecularContext_T* SpecularContext;
+typedef struct SpecularMesh_T* SpecularMesh;
+typedef struct SpecularReflectorShape_T* SpecularReflectorShape;
+
+/* ------------------------------------------------------------- requirements */
+
+/* What the module needs, and whether a physical device has it. Everything the
+ * module uses is Vulkan 1.3 core: no extension. */
+typedef struct SpecularRequirements {
+  SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_REQUIREMENTS */
+  uint32_t structSize;
+
+  uint32_t apiVersion; /* out: the Vulkan version needed (VK_API_VERSION_1_3) */
+  /* out: the features needed, by their Vulkan names, comma-separated (a static
+   * string), e.g. "synchronization2, dynamicRendering, ...". */
+  const char* featureNames;
+  /* out: the format features needed, one "FORMAT: FEATURE" per entry,
+   * semicolon-separated (a static string). */
+  const char* formatFeatureNames;
+  /* out: VK_TRUE when the physical device (and the formats below) have all of
+   * it; otherwise `reason` names the first thing missing. */
+  VkBool32 supported;
+  char reason[256];
+
+  /* in (optional, VK_FORMAT_UNDEFINED: not checked): the host's formats, so
+   * their format features are checked too. */
+  VkFormat colorFormat;     /* needs COLOR_ATTACHMENT_BLEND */
+  VkFormat maskDepthFormat; /* mask source DEPTH: needs SAMPLED_IMAGE */
+  VkFormat shadowMapFormat; /* needs SAMPLED_IMAGE and SAMPLED_IMAGE_FILTER_LINEAR */
+} SpecularRequirements;
+
+/* Fills `requirements` (sType and structSize set by the caller, in-fields
+ * read) for `physicalDevice`. `getInstanceProcAddr` is the host's; the call
+ * loads the few physical-device queries it needs through it. Valid before the
+ * VkDevice exists. Thread-safe. Returns SPECULAR_SUCCESS whenever the query
+ * ran, supported or not. */
+SpecularResult specularQueryRequirements(VkInstance instance, VkPhysicalDevice physicalDevice,
+                                         PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                                         SpecularRequirements* requirements);
+
+/* Sets to VK_TRUE, in the host's own feature structs, every feature the
+ * module needs (it never clears one). Any pointer may be null when the host
+ * does not chain that struct, provided the module needs nothing from it (the
+ * call returns SPECULAR_ERROR_INVALID_ARGUMENT otherwise). Thread-safe. */
+SpecularResult specularEnableRequiredFeatures(VkPhysicalDeviceFeatures* features10,
+                                              VkPhysicalDeviceVulkan12Features* features12,
+                                              VkPhysicalDeviceVulkan13Features* features13);
+
+/* ------------------------------------------------------------------ context */
+
+typedef enum SpecularMaskSource {
+  SPECULAR_MASK_SOURCE_DEPTH = 0,    /* the host's depth image (see the table above) */
+  SPECULAR_MASK_SOURCE_ID_IMAGE = 1  /* an R32_UINT image holding maskId on reflector pixels */
+} SpecularMaskSource;
+
+typedef enum SpecularSolver {
+  SPECULAR_SOLVER_ROBUST = 0, /* damped Newton in the tangent plane (default) */
+  SPECULAR_SOLVER_RH06 = 1    /* the paper's triangle secant method */
+} SpecularSolver;
+
+typedef struct SpecularContextDesc {
+  SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_CONTEXT_DESC */
+  uint32_t structSize;
+  uint32_t headerVersion; /* SPECULAR_HEADER_VERSION */
+
+  /* The host's Vulkan objects; the module never creates or destroys them. */
+  VkInstance instance;
+  VkPhysicalDevice physicalDevice;
+  VkDevice device; /* created with the features specularQueryRequirements lists */
+  uint32_t queueFamilyIndex; /* of the queue the host submits the recorded work on;
+                                needs graphics and compute */
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required */
+  PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required */
+  const VkAllocationCallbacks* allocationCallbacks; /* optional; must outlive the context (see
+                                                       the version 0.1 limits below) */
+  VkPipelineCache pipelineCache; /* optional; used for every pipeline the module creates */
+
+  uint32_t framesInFlight; /* N frame slots, 1 to 8 */
+  VkFormat colorFormat;    /* the colour target's format (needs COLOR_ATTACHMENT_BLEND) */
+  SpecularMaskSource maskSource;
+
+  /* Solver settings (zero: the defaults). */
+  SpecularSolver solver;
+  uint32_t maxIterations; /* 0: 32 */
+  float tolerancePixels;  /* stop when a step moves P less than this; 0: 0.05 */
+
+  /* Device memory: the module is to allocate blocks of this many bytes and
+   * sub-allocate its buffers and images from them (0: 64 MiB); see the
+   * version 0.1 limits at specularCreateContext. */
+  VkDeviceSize memoryBlockSize;
+
+  PFN_specularLog log; /* optional */
+  void* logUserData;
+} SpecularContextDesc;
+
+/* Creates the module's context on the host's device: loads every Vulkan
+ * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
+ * requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT otherwise), and
+ * creates its pipelines. Records and submits nothing.
+ * Version 0.1 limits, stated so a host can rely on them (the ABI stays when
+ * they go): physical-device queries go through getInstanceProcAddr, but
+ * device-level calls use the Vulkan loader's exported entry points (libvulkan,
+ * which dispatch on the VkDevice, so any device made through the loader
+ * works; a host that bypasses the loader is not supported yet);
+ * allocationCallbacks are accepted but not yet passed on (null is used);
+ * memoryBlockSize is read but each resource still gets its own allocation. */
+SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
+
+/* Destroys the context and everything still alive that was created from it.
+ * The host must first make sure the GPU finished every frame recorded with it
+ * (vkDeviceWaitIdle, or the fences of all its frame slots). Null is a no-op. */
+void specularDestroyContext(SpecularContext context);
+
+/* -------------------------------------------------------------------- meshes */
+
+/* A host mesh by reference: the module reads the buffers every frame and never
+ * copies them, so the host may rewrite vertex data (skinning, animation)
+ * between frames, synchronizing as the table says. The buffers must outlive
+ * the mesh (until the release described in "Frames in flight"). */
+typedef struct SpecularMeshDesc {
+  SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_MESH_DESC */
+  uint32_t structSize;
+
+  VkBuffer vertexBuffer; /* STORAGE_BUFFER usage */
+  VkDeviceSize vertexOffset; /* byte offset of vertex 0 */
+  uint32_t vertexStride;     /* bytes from one vertex to the next */
+  uint32_t vertexCount;
+  VkFormat positionFormat;   /* VK_FORMAT_R32G32B32_SFLOAT (object space) */
+  uint32_t positionOffset;   /* within a vertex */
+  VkFormat normalFormat;     /* VK_FORMAT_R32G32B32_SFLOAT (object space, any length) */
+  uint32_t normalOffset;
+  VkFormat uvFormat;         /* VK_FORMAT_R32G32_SFLOAT, or UNDEFINED: no uv (no texture) */
+  uint32_t uvOffset;
+
+  VkBuffer indexBuffer; /* STORAGE_BUFFER usage */
+  VkDeviceSize indexOffset; /* byte offset of index 0 (a multiple of 4) */
+  VkIndexType indexType;    /* VK_INDEX_TYPE_UINT32 or VK_INDEX_TYPE_UINT16 */
+  uint32_t indexCount;      /* a multiple of 3 (triangle list) */
+
+  /* VK_TRUE when the mesh is closed (watertight): as a reflector it then
+   * hides its own far side (the back-face depth test). */
+  VkBool32 closed;
+} SpecularMeshDesc;
+
+SpecularResult specularCreateMesh(SpecularContext context, const SpecularMeshDesc* desc,
+                                  SpecularMesh* mesh);
+/* Released once no frame in flight can use it (see "Frames in flight"). */
+void specularDestroyMesh(SpecularContext context, SpecularMesh mesh);
+
+/* --------------------------------------------------------- reflector shapes */
+
+typedef enum SpecularReflectorKind {
+  SPECULAR_REFLECTOR_SPHERE = 0,    /* closed form: centre, radius */
+  SPECULAR_REFLECTOR_ELLIPSOID = 1, /* closed form: centre, axes, radii */
+  SPECULAR_REFLECTOR_MESH = 2       /* a star-shaped mesh: the cube map of r(d) around origin */
+} SpecularReflectorKind;
+
+/* A reflector's shape in its own (object) space; it moves with the
+ * reflector's objectToWorld each frame at no cost. */
+typedef struct SpecularReflectorShapeDesc {
+  SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC */
+  uint32_t structSize;
+
+  SpecularReflectorKind kind;
+  float center[3];  /* SPHERE, ELLIPSOID: object space */
+  float radii[3];   /* SPHERE: radii[0]; ELLIPSOID: along the three axes */
+  float axes[9];    /* ELLIPSOID: orthonormal axes, column-major 3x3; all zero: identity */
+  /* O, the centre of the star-shaped parameterisation, object space. SPHERE:
+   * ignored (the centre). ELLIPSOID and MESH: any point from which the whole
+   * surface is visible (for a convex surface, any inside point). */
+  float origin[3];
+  VkBool32 concave; /* VK_TRUE: the inner face reflects (a bowl seen from inside) */
+
+  /* MESH only. */
+  SpecularMesh mesh;        /* the reflector's geometry */
+  uint32_t cubeFaceSize;    /* texels per cube-map face edge; 0: 256 */
+  /* The mesh's data on the CPU, read during this call only: this version
+   * builds the cube map of r(d) on the CPU from it (a GPU build is planned,
+   * then these are ignored). Tightly packed float3 positions and normals
+   * (vertexCount each) and uint32 indices (indexCount), as in `mesh`. */
+  const float* cpuPositions;
+  const float* cpuNormals;
+  const uint32_t* cpuIndices;
+  /* MESH only: the cube map's upload is recorded here (a copy from a staging
+   * buffer and a layout transition); the host submits it before, or in, the
+   * command buffer of its next specularRecordFrame, on the same queue. */
+  VkCommandBuffer uploadCommandBuffer;
+} SpecularReflectorShapeDesc;
+
+SpecularResult specularCreateReflectorShape(SpecularContext context,
+                                            const SpecularReflectorShapeDesc* desc,
+                                            SpecularReflectorShape* shape);
+/* Released once no frame in flight can use it (see "Frames in flight"). */
+void specularDestroyReflectorShape(SpecularContext context, SpecularReflectorShape shape);
+
+/* -------------------------------------------------------------------- frames */
+
+/* glTF metallic-roughness factors. The base colour image, when given, is
+ * multiplied in (sRGB decoding is the view's format's business). */
+typedef struct SpecularMaterial {
+  float baseColor[4]; /* linear rgb, a unused */
+  float emissive[3];  /* emitted radiance, linear */
+  float metallic;
+  float roughness;
+  VkImageView baseColorView; /* optional (needs uv): SAMPLED, SHADER_READ_ONLY_OPTIMAL */
+  VkSampler baseColorSampler; /* with baseColorView */
+} SpecularMaterial;
+
+/* One object drawn this frame: reflected in every reflector (except in
+ * itself, see SpecularReflector::instance). */
+typedef struct SpecularInstance {
+  SpecularMesh mesh;
+  float objectToWorld[16];
+  SpecularMaterial material;
+} SpecularInstance;
+
+typedef struct SpecularReflector {
+  SpecularReflectorShape shape;
+  SpecularMesh mesh;        /* drawn for the mask, back faces and composite */
+  float objectToWorld[16];  /* a similarity (see Conventions) */
+  SpecularMaterial material; /* base colour and metallic give mirrorReflectance */
+  /* The index, in this frame's instance list, of the reflector's own
+   * instance (not reflected in itself), or UINT32_MAX when it has none. */
+  uint32_t instance;
+  uint32_t maskId; /* mask source ID_IMAGE: the value of its pixels */
+} SpecularReflector;
+
+/* KHR_lights_punctual, the layout of shared/shading.h's LightData (four vec4). */
+#define SPECULAR_LIGHT_POINT 0
+#define SPECULAR_LIGHT_DIRECTIONAL 1
+#define SPECULAR_LIGHT_SPOT 2
+typedef struct SpecularLight {
+  float position[3]; /* world (point, spot) */
+  float type;        /* SPECULAR_LIGHT_*, as a float */
+  float direction[3]; /* unit, the direction the light travels (directional, spot) */
+  float range;        /* 0: infinite */
+  float color[3];     /* linear */
+  float intensity;    /* candela (point, spot), lux (directional) */
+  float cosOuterCone;
+  float cosInnerCone;
+  float unused[2];
+} SpecularLight;
+
+/* Which layers of the host's shadow-map array belong to a light, and how to
+ * filter them (the layout of shared/render_types.h's LightShadow). */
+typedef struct SpecularLightShadow {
+  uint32_t firstLayer;
+  uint32_t layerCount;   /* 0: unshadowed; 1: one map; 6: cube faces +X,-X,+Y,-Y,+Z,-Z
+                            around the light position */
+  uint32_t filterRadius; /* PCF: 2r x 2r bilinear compare taps, one texel apart (0: one tap) */
+  uint32_t perspective;  /* 1: perspective layers (point, spot), 0: orthographic */
+  float texelSize;       /* world size of a texel (per unit distance when perspective) */
+  float normalOffsetTexels; /* the receiver is moved along its normal by this many texels */
+  float unused[2];
+} SpecularLightShadow;
+
+/* Shadow maps the host already drew. Layer l is sampled at
+ * layerMatrices[l] * worldPosition (a world -> Vulkan clip matrix; depth 0
+ * near, stored depth compared LESS_OR_EQUAL with the receiver's: lit when the
+ * receiver's depth <= the stored one), with a linear-filtered comparison
+ * sampler the module owns (clamp to edge). Points outside a layer's frustum
+ * are lit. */
+typedef struct SpecularShadowMaps {
+  VkImageView depthArrayView; /* VK_IMAGE_VIEW_TYPE_2D_ARRAY of a depth format; null: no shadows */
+  VkImageLayout layout;       /* SHADER_READ_ONLY_OPTIMAL or DEPTH_(STENCIL_)READ_ONLY_OPTIMAL */
+  uint32_t layerCount;
+  const float* layerMatrices; /* 16 floats per layer */
+  const SpecularLightShadow* lightShadows; /* one per light (lightCount) */
+} SpecularShadowMaps;
+
+typedef struct SpecularFrameDesc {
+  SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_FRAME_DESC */
+  uint32_t structSize;
+
+  uint32_t frameSlot; /* [0, framesInFlight); the slot's last frame has completed */
+
+  float view[16];       /* world -> view */
+  float projection[16]; /* view -> Vulkan clip */
+  VkExtent2D extent;    /* of the colour and mask images */
+
+  /* The host's colour target: the reflection is added to it (blend ONE, ONE). */
+  VkImage colorImage;
+  VkImageView colorView;
+  /* The mask source named at creation: the host's depth (a depth-aspect view)
+   * or the R32_UINT id image. */
+  VkImageView maskView;
+  VkImageLayout maskLayout;
+  float maskDepthTolerance; /* DEPTH: relative linear-depth tolerance; 0: 1e-4 */
+
+  const SpecularInstance* instances;
+  uint32_t instanceCount;
+  const SpecularReflector* reflectors;
+  uint32_t reflectorCount;
+  const SpecularLight* lights;
+  uint32_t lightCount;
+  SpecularShadowMaps shadows;
+
+  /* Optional GPU timing: when timestampPool is not null, the module writes
+   * SPECULAR_TIMESTAMP_COUNT timestamps at firstTimestamp.. (the host resets
+   * them first and reads them after the frame): start, solve done,
+   * compaction done, end. */
+  VkQueryPool timestampPool;
+  uint32_t firstTimestamp;
+} SpecularFrameDesc;
+
+#define SPECULAR_TIMESTAMP_COUNT 4u
+
+/* What one recorded frame did (CPU-side, known at record time). */
+typedef struct SpecularFrameStats {
+  SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_FRAME_STATS */
+  uint32_t structSize;
+  uint32_t reflectorsOnScreen; /* reflectors whose bounds met the view, solved and drawn */
+  uint32_t solvedVertices;     /* world vertices solved (all reflectors) */
+} SpecularFrameStats;
+
+/* Records the whole method for one frame into `commandBuffer` (outside any
+ * render pass / dynamic rendering): per reflector on screen, the transform of
+ * every instance's vertices into the reflector's space, the solve, the
+ * triangle compaction, the back-face depth, the mask, the reflected scene lit
+ * by `lights` with `shadows`, and the composite onto the colour target.
+ * Submits and waits for nothing. `stats` is optional. */
+SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
+                                   const SpecularFrameDesc* frame, SpecularFrameStats* stats);
+
+/* One solver result per world vertex (32 bytes, shared/solver_types.h's
+ * SolverResult: P in world space and |PV|, iterations, status), the vertices
+ * numbered instance after instance in the last frame's order, each instance's
+ * vertices in mesh order. Records a copy of reflector `reflectorIndex`'s
+ * results of the slot's last recorded frame into `dst` at `dstOffset`; call
+ * it right after specularRecordFrame, in the same command buffer. The copy
+ * is 32 bytes times the frame's world-vertex count, and nothing when
+ * that reflector was off screen (`bytesWritten` 0). For tests and tools. */
+SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
+                                            uint32_t frameSlot, uint32_t reflectorIndex,
+                                            VkBuffer dst, VkDeviceSize dstOffset,
+                                            VkDeviceSize* bytesWritten);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SPECULAR_REFLECTIONS_H_ */
