@@ -101,11 +101,14 @@
  * image, the module's depth-stencil, per-frame uniform data) is the module's
  * own, ringed per frame slot, and synchronized inside the recorded commands.
  *
- * Vertex data: positions (and normals, and optional uv) are read as 32-bit
- * floats at byte offset `offset + vertex * stride + attributeOffset` of the
- * buffer, so offsets and strides must be multiples of 4. Indices are triangle
- * lists, UINT32 or UINT16 (UINT16 index data must start at a multiple of 4
+ * Vertex data: see SpecularVertexStream and SpecularMeshDesc. Indices are
+ * triangle lists, UINT32 or UINT16 (index data starts at a multiple of 4
  * bytes).
+ *
+ * Submission: the host submits the command buffers it recorded frames into in
+ * the order it recorded them, on one queue of queueFamilyIndex (the module's
+ * one-time initialisation, recorded into the first frame, is then done before
+ * any later frame reads it).
  *
  * The reflector mask (where the reflection may be painted) comes from what
  * the host's opaque pass already produced; SpecularMaskSource picks which:
@@ -291,8 +294,8 @@ typedef struct SpecularContextDesc {
 
   /* Solver settings (zero: the defaults). */
   SpecularSolver solver;
-  uint32_t maxIterations; /* 0: 32 */
-  float tolerancePixels;  /* stop when a step moves P less than this; 0: 0.05 */
+  uint32_t maxIterations; /* 1 to 1000; 0: 24 */
+  float tolerancePixels;  /* stop when a step moves P less than this, in (0, 100]; 0: 0.25 */
 
   /* Device memory: the module is to allocate blocks of this many bytes and
    * sub-allocate its buffers and images from them (0: 64 MiB); see the
@@ -323,29 +326,39 @@ void specularDestroyContext(SpecularContext context);
 
 /* -------------------------------------------------------------------- meshes */
 
+/* One vertex attribute stream: vertex v's attribute is read as 32-bit floats
+ * at byte `offset + v * stride` of `buffer` (STORAGE_BUFFER usage), so offset
+ * and stride must be multiples of 4. */
+typedef struct SpecularVertexStream {
+  VkBuffer buffer;     /* null: the stream is absent (uvs only) */
+  VkDeviceSize offset;
+  uint32_t stride;
+  VkFormat format;
+} SpecularVertexStream;
+
 /* A host mesh by reference: the module reads the buffers every frame and never
  * copies them, so the host may rewrite vertex data (skinning, animation)
  * between frames, synchronizing as the table says. The buffers must outlive
- * the mesh (until the release described in "Frames in flight"). */
+ * the mesh (until the release described in "Frames in flight"). Positions,
+ * normals and uvs may live in one interleaved buffer or in separate streams.
+ * Index values are used as they are (no vertexOffset is added): the mesh's
+ * vertices are v in [firstVertex, firstVertex + vertexCount), and every index
+ * must lie there (0 for a mesh alone in its buffers). */
 typedef struct SpecularMeshDesc {
   SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_MESH_DESC */
   uint32_t structSize;
 
-  VkBuffer vertexBuffer; /* STORAGE_BUFFER usage */
-  VkDeviceSize vertexOffset; /* byte offset of vertex 0 */
-  uint32_t vertexStride;     /* bytes from one vertex to the next */
+  uint32_t firstVertex;
   uint32_t vertexCount;
-  VkFormat positionFormat;   /* VK_FORMAT_R32G32B32_SFLOAT (object space) */
-  uint32_t positionOffset;   /* within a vertex */
-  VkFormat normalFormat;     /* VK_FORMAT_R32G32B32_SFLOAT (object space, any length) */
-  uint32_t normalOffset;
-  VkFormat uvFormat;         /* VK_FORMAT_R32G32_SFLOAT, or UNDEFINED: no uv (no texture) */
-  uint32_t uvOffset;
+  SpecularVertexStream positions; /* object space; R32G32B32_SFLOAT or R32G32B32A32_SFLOAT
+                                     (xyz read) */
+  SpecularVertexStream normals;   /* object space, any length; the same formats */
+  SpecularVertexStream uvs;       /* R32G32_SFLOAT; absent: no base colour image */
 
-  VkBuffer indexBuffer; /* STORAGE_BUFFER usage */
+  VkBuffer indexBuffer;     /* STORAGE_BUFFER usage */
   VkDeviceSize indexOffset; /* byte offset of index 0 (a multiple of 4) */
   VkIndexType indexType;    /* VK_INDEX_TYPE_UINT32 or VK_INDEX_TYPE_UINT16 */
-  uint32_t indexCount;      /* a multiple of 3 (triangle list) */
+  uint32_t indexCount;      /* a multiple of 3 (triangle list, counter-clockwise front) */
 
   /* VK_TRUE when the mesh is closed (watertight): as a reflector it then
    * hides its own far side (the back-face depth test). */
@@ -387,7 +400,8 @@ typedef struct SpecularReflectorShapeDesc {
   /* The mesh's data on the CPU, read during this call only: this version
    * builds the cube map of r(d) on the CPU from it (a GPU build is planned,
    * then these are ignored). Tightly packed float3 positions and normals
-   * (vertexCount each) and uint32 indices (indexCount), as in `mesh`. */
+   * (the mesh's vertexCount each, object space) and uint32 indices (its
+   * indexCount, relative to firstVertex: in [0, vertexCount)). */
   const float* cpuPositions;
   const float* cpuNormals;
   const uint32_t* cpuIndices;
