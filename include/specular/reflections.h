@@ -60,11 +60,13 @@
  * - Depth direction of the host's depth image (mask source DEPTH): smaller is
  *   nearer, as its own LESS / LESS_OR_EQUAL depth test wrote it.
  * - Transforms: an instance's objectToWorld may be any invertible affine
- *   matrix. A reflector's objectToWorld must be a similarity (rotation,
- *   translation, one uniform positive scale, no mirroring): the solver works in
- *   the reflector's own space, where its shape (and a mesh's cube map) was
- *   described. A non-uniformly scaled analytic reflector is an ellipsoid:
- *   give its radii in the shape instead.
+ *   matrix. An analytic reflector's (SPHERE, ELLIPSOID) may be any invertible
+ *   affine matrix that does not shear the shape's axes (a node's TRS with the
+ *   ellipsoid's axes along the node's): its image is an ellipsoid, solved in
+ *   closed form in world space each frame. A MESH reflector's must be a
+ *   similarity (rotation, translation, one uniform positive scale, no
+ *   mirroring): it is solved in its own space, where its cube map of r(d) was
+ *   built, and the answers are mapped back to world space.
  *
  * ---------------------------------------------------------------------------
  * Inputs and outputs of specularRecordFrame (the GPU resources it touches)
