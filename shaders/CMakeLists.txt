@@ -23,5 +23,14 @@ specular_add_shaders(specular_shaders
   reflector_surface.vert
   reflection_composite.frag
   envmap_reflection.frag
+  host/host_transform.comp
+  host/host_results_to_world.comp
+  host/host_compact.comp
+  host/host_reflector.vert
+  host/host_mask_id.frag
+  host/host_mask_depth.frag
+  host/host_reflected.vert
+  host/host_reflected.frag
+  host/host_composite.frag
 )
 target_link_libraries(specular_shaders INTERFACE specular_shader_shared)

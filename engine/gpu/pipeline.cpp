@@ -19,7 +19,7 @@ VkPipelineLayout createPipelineLayout(VkDevice device,
 
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule shader,
                                  const VkSpecializationInfo* specialization,
-                                 const char* entryPoint) {
+                                 const char* entryPoint, VkPipelineCache cache) {
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -28,7 +28,7 @@ VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, VkSha
   info.stage.pSpecializationInfo = specialization;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+  VK_CHECK(vkCreateComputePipelines(device, cache, 1, &info, nullptr, &pipeline));
   return pipeline;
 }
 

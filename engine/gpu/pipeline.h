@@ -17,7 +17,8 @@ VkPipelineLayout createPipelineLayout(VkDevice device,
 
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule shader,
                                  const VkSpecializationInfo* specialization = nullptr,
-                                 const char* entryPoint = "main");
+                                 const char* entryPoint = "main",
+                                 VkPipelineCache cache = VK_NULL_HANDLE);
 
 enum class BlendMode {
   Off,
@@ -58,6 +59,7 @@ struct GraphicsPipelineDesc {
   BlendMode blend = BlendMode::Off;              // applied to every colour attachment
   bool colorWrite = true;                        // false: attachments bound but not written
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineCache cache = VK_NULL_HANDLE;  // optional, e.g. a host engine's
 };
 
 // Throws spec::Error for a description that cannot work (no vertex shader,

@@ -1,0 +1,261 @@
+// Meshes (host buffers by reference) and reflector shapes (in their own
+// space), and their release once no frame in flight can use them.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/image.h"
+#include "engine/gpu/sampler.h"
+#include "engine/scene/scene.h"
+#include "reflection/api/api_errors.h"
+#include "reflection/api/api_state.h"
+#include "reflection/solver/reflector_cube_map.h"
+
+namespace spec::reflection::api {
+namespace {
+
+uint32_t floatsOf(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R32G32_SFLOAT: return 2;
+    case VK_FORMAT_R32G32B32_SFLOAT: return 3;
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return 4;
+    default: return 0;
+  }
+}
+
+// Checks one stream against its buffer's size (vkGetBufferMemoryRequirements
+// gives at least the buffer's size, so the check never refuses a valid stream).
+void checkStream(VkDevice device, const SpecularVertexStream& s, const char* name,
+                 bool positionOrNormal, uint32_t lastVertex) {
+  const std::string field = std::string("desc.") + name;
+  if (!s.buffer) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, field + ".buffer is null");
+  const uint32_t floats = floatsOf(s.format);
+  const bool formatOk = positionOrNormal ? (floats == 3 || floats == 4) : floats == 2;
+  if (!formatOk)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+            field + ".format " + std::to_string(int(s.format)) + " is not " +
+                (positionOrNormal ? "R32G32B32_SFLOAT or R32G32B32A32_SFLOAT" : "R32G32_SFLOAT"));
+  if (s.offset % 4 != 0 || s.stride % 4 != 0 || s.stride < 4 * floats)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+            field + ": offset " + std::to_string(s.offset) + " and stride " +
+                std::to_string(s.stride) + " must be multiples of 4, the stride at least " +
+                std::to_string(4 * floats));
+  VkMemoryRequirements requirements{};
+  vkGetBufferMemoryRequirements(device, s.buffer, &requirements);
+  const VkDeviceSize end = s.offset + VkDeviceSize(lastVertex) * s.stride + 4 * floats;
+  if (end > requirements.size)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+            field + ": vertex " + std::to_string(lastVertex) + " ends at byte " +
+                std::to_string(end) + ", beyond the buffer (" + std::to_string(requirements.size) +
+                " bytes)");
+}
+
+SpecularMeshDesc readMeshDesc(VkDevice device, const SpecularMeshDesc* in) {
+  checkStruct(in, SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(SpecularMeshDesc), "desc");
+  SpecularMeshDesc d = *in;
+  if (d.vertexCount == 0) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.vertexCount is 0");
+  if (uint64_t(d.firstVertex) + d.vertexCount > UINT32_MAX)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.firstVertex + vertexCount exceeds 2^32 - 1");
+  const uint32_t last = d.firstVertex + d.vertexCount - 1;
+  checkStream(device, d.positions, "positions", true, last);
+  checkStream(device, d.normals, "normals", true, last);
+  if (d.uvs.buffer) checkStream(device, d.uvs, "uvs", false, last);
+  if (!d.indexBuffer) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.indexBuffer is null");
+  if (d.indexType != VK_INDEX_TYPE_UINT32 && d.indexType != VK_INDEX_TYPE_UINT16)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.indexType must be UINT32 or UINT16");
+  if (d.indexCount == 0 || d.indexCount % 3 != 0)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.indexCount " + std::to_string(d.indexCount) +
+                                                 " is not a positive multiple of 3");
+  if (d.indexOffset % 4 != 0)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.indexOffset must be a multiple of 4");
+  VkMemoryRequirements requirements{};
+  vkGetBufferMemoryRequirements(device, d.indexBuffer, &requirements);
+  const VkDeviceSize end =
+      d.indexOffset + VkDeviceSize(d.indexCount) * (d.indexType == VK_INDEX_TYPE_UINT16 ? 2 : 4);
+  if (end > requirements.size)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+            "desc: " + std::to_string(d.indexCount) + " indices end at byte " + std::to_string(end) +
+                ", beyond the index buffer (" + std::to_string(requirements.size) + " bytes)");
+  return d;
+}
+
+bool finite(const float* v, int n) {
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+// The mesh's CPU copy as a one-instance scene in its own space, for the CPU
+// cube-map builder.
+scene::Scene meshScene(const SpecularReflectorShapeDesc& d, const SpecularMeshDesc& mesh) {
+  if (!d.cpuPositions || !d.cpuNormals || !d.cpuIndices)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+            "desc: a MESH reflector needs cpuPositions, cpuNormals and cpuIndices");
+  scene::Scene s;
+  scene::Mesh& m = s.meshes.emplace_back();
+  m.name = "reflector mesh";
+  m.vertices.resize(mesh.vertexCount);
+  for (uint32_t i = 0; i < mesh.vertexCount; ++i) {
+    m.vertices[i].position = glm::make_vec3(d.cpuPositions + 3 * size_t(i));
+    m.vertices[i].normal = glm::make_vec3(d.cpuNormals + 3 * size_t(i));
+    if (!finite(d.cpuPositions + 3 * size_t(i), 3) || !finite(d.cpuNormals + 3 * size_t(i), 3))
+      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+              "desc.cpuPositions/cpuNormals: vertex " + std::to_string(i) + " is not finite");
+  }
+  m.indices.assign(d.cpuIndices, d.cpuIndices + mesh.indexCount);
+  for (uint32_t index : m.indices)
+    if (index >= mesh.vertexCount)
+      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.cpuIndices: index " + std::to_string(index) +
+                                                   " is out of range (" +
+                                                   std::to_string(mesh.vertexCount) + " vertices)");
+  s.materials.emplace_back();
+  scene::Instance& instance = s.instances.emplace_back();
+  instance.name = "reflector mesh";
+  return s;
+}
+
+// The cube map's upload recorded into the host's command buffer; the staging
+// buffer waits in pendingStaging until the frame it is submitted with finishes.
+void recordCubeUpload(SpecularContext_T& c, VkCommandBuffer cmd, const ReflectorCubeMap& cube,
+                      GpuReflectorCubeMap& gpuCube) {
+  const VkDeviceSize bytes = cube.texels.size() * sizeof(float);
+  gpu::Buffer staging = gpu::createBuffer(c.gpu, bytes, 0, gpu::MemoryDomain::Upload);
+  std::memcpy(staging.mapped, cube.texels.data(), bytes);
+  c.pendingStaging.push_back(staging);
+  gpuCube.image = gpu::createCubeImage(c.gpu, cube.faceSize, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                       VK_IMAGE_USAGE_SAMPLED_BIT);
+  gpu::SamplerDesc sampler;
+  sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  sampler.maxLod = 0.0f;
+  gpuCube.sampler = gpu::createSampler(c.gpu.device, sampler);
+  gpu::transitionImage(cmd, gpuCube.image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       gpu::image_use::Undefined, gpu::image_use::TransferDestination);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+  region.imageExtent = {cube.faceSize, cube.faceSize, 1};
+  vkCmdCopyBufferToImage(cmd, staging.buffer, gpuCube.image.image,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+  gpu::transitionImage(cmd, gpuCube.image.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       gpu::image_use::TransferDestination, gpu::image_use::ComputeSampled);
+}
+
+void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
+                SpecularReflectorShape_T& shape) {
+  shape.kind = d.kind;
+  const MirrorSide side = d.concave ? MirrorSide::Inside : MirrorSide::Outside;
+  if (!finite(d.center, 3) || !finite(d.radii, 3) || !finite(d.axes, 9) || !finite(d.origin, 3))
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc: center, radii, axes and origin must be finite");
+  if (d.kind == SPECULAR_REFLECTOR_SPHERE || d.kind == SPECULAR_REFLECTOR_ELLIPSOID) {
+    Ellipsoid e;
+    e.center = glm::make_vec3(d.center);
+    const bool sphere = d.kind == SPECULAR_REFLECTOR_SPHERE;
+    e.radii = sphere ? glm::vec3(d.radii[0]) : glm::make_vec3(d.radii);
+    if (!(e.radii.x > 0.0f && e.radii.y > 0.0f && e.radii.z > 0.0f))
+      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.radii must be positive");
+    const bool noAxes = std::all_of(d.axes, d.axes + 9, [](float v) { return v == 0.0f; });
+    if (!sphere && !noAxes) e.axes = glm::make_mat3(d.axes);
+    const glm::vec3 origin = sphere ? e.center : glm::make_vec3(d.origin);
+    shape.model = analyticReflector(e, origin, side);  // refuses an O outside
+    shape.ellipsoid = e;
+    shape.origin = origin;
+    shape.side = side;
+    shape.boundsCenter = e.center;
+    shape.boundsRadius = std::max({e.radii.x, e.radii.y, e.radii.z});
+    return;
+  }
+  if (d.kind != SPECULAR_REFLECTOR_MESH)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.kind " + std::to_string(int(d.kind)) + " is unknown");
+  if (!d.mesh || d.mesh->owner != &c || d.mesh->destroyed)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.mesh is not a live mesh of this context");
+  if (!d.uploadCommandBuffer)
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.uploadCommandBuffer is null");
+  const scene::Scene s = meshScene(d, d.mesh->desc);
+  const glm::vec3 origin = glm::make_vec3(d.origin);
+  auto cube = std::make_shared<ReflectorCubeMap>(
+      buildCubeMapFromMesh(s, 0, origin, d.cubeFaceSize ? d.cubeFaceSize : 256));
+  shape.model = cubeMapReflector(cube, side);
+  float radius = 0.0f;
+  for (const scene::Vertex& v : s.meshes[0].vertices)
+    radius = std::max(radius, glm::length(v.position - origin));
+  shape.boundsCenter = origin;
+  shape.boundsRadius = radius;
+  recordCubeUpload(c, d.uploadCommandBuffer, *cube, shape.cube);
+}
+
+// Queues `release` until every slot has been recorded again.
+void defer(SpecularContext_T& c, std::function<void()> release) {
+  c.deferred.push_back({(1u << c.desc.framesInFlight) - 1u, std::move(release)});
+}
+
+}  // namespace
+}  // namespace spec::reflection::api
+
+using namespace spec::reflection::api;
+
+extern "C" {
+
+SpecularResult specularCreateMesh(SpecularContext context, const SpecularMeshDesc* desc,
+                                  SpecularMesh* mesh) {
+  if (mesh) *mesh = nullptr;
+  if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
+  return guarded(context->desc.log, context->desc.logUserData, "specularCreateMesh", [&] {
+    if (!mesh) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "mesh (the output) is null");
+    auto m = std::make_unique<SpecularMesh_T>();
+    m->owner = context;
+    m->desc = readMeshDesc(context->gpu.device, desc);
+    *mesh = m.get();
+    context->meshes.push_back(std::move(m));
+  });
+}
+
+void specularDestroyMesh(SpecularContext context, SpecularMesh mesh) {
+  if (!context || !mesh || mesh->owner != context || mesh->destroyed) return;
+  mesh->destroyed = true;
+  defer(*context, [context, mesh] {
+    auto& list = context->meshes;
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [mesh](const auto& m) { return m.get() == mesh; }),
+               list.end());
+  });
+}
+
+SpecularResult specularCreateReflectorShape(SpecularContext context,
+                                            const SpecularReflectorShapeDesc* desc,
+                                            SpecularReflectorShape* shape) {
+  if (shape) *shape = nullptr;
+  if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
+  return guarded(context->desc.log, context->desc.logUserData, "specularCreateReflectorShape", [&] {
+    if (!shape) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "shape (the output) is null");
+    checkStruct(desc, SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC, sizeof(SpecularReflectorShapeDesc),
+                "desc");
+    auto s = std::make_unique<SpecularReflectorShape_T>();
+    s->owner = context;
+    try {
+      buildShape(*context, *desc, *s);
+    } catch (...) {
+      if (s->cube.image.image) destroyReflectorCubeMap(context->gpu.device, s->cube);
+      throw;
+    }
+    *shape = s.get();
+    context->shapes.push_back(std::move(s));
+  });
+}
+
+void specularDestroyReflectorShape(SpecularContext context, SpecularReflectorShape shape) {
+  if (!context || !shape || shape->owner != context || shape->destroyed) return;
+  shape->destroyed = true;
+  defer(*context, [context, shape] {
+    if (shape->cube.image.image) destroyReflectorCubeMap(context->gpu.device, shape->cube);
+    auto& list = context->shapes;
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [shape](const auto& s) { return s.get() == shape; }),
+               list.end());
+  });
+}
+
+}  // extern "C"

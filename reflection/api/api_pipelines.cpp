@@ -1,0 +1,180 @@
+#include "reflection/api/api_pipelines.h"
+
+#include <exception>
+
+#include "engine/gpu/descriptors.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/gpu/scope_exit.h"
+#include "engine/gpu/shader_module.h"
+#include "host_compact_comp.spv.h"
+#include "host_composite_frag.spv.h"
+#include "host_mask_depth_frag.spv.h"
+#include "host_mask_id_frag.spv.h"
+#include "host_reflected_frag.spv.h"
+#include "host_reflected_vert.spv.h"
+#include "host_reflector_vert.spv.h"
+#include "host_results_to_world_comp.spv.h"
+#include "host_transform_comp.spv.h"
+#include "reflection_fullscreen_vert.spv.h"
+#include "shared/host_api.h"
+
+namespace spec::reflection::api {
+
+namespace {
+
+constexpr VkShaderStageFlags kVertex = VK_SHADER_STAGE_VERTEX_BIT;
+constexpr VkShaderStageFlags kFragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkShaderStageFlags kGraphics = kVertex | kFragment;
+constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+constexpr VkShaderStageFlags kAll = kGraphics | kCompute;
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+
+// A shader module destroyed at the end of the scope (pipelines keep their code).
+struct Module {
+  template <size_t N>
+  Module(VkDevice device, const uint32_t (&code)[N])
+      : device(device), module(gpu::createShaderModule(device, code)) {}
+  ~Module() { vkDestroyShaderModule(device, module, nullptr); }
+  Module(const Module&) = delete;
+  Module& operator=(const Module&) = delete;
+  VkDevice device;
+  VkShaderModule module;
+};
+
+}  // namespace
+
+Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat colorFormat,
+                          VkFormat depthStencilFormat, SpecularMaskSource maskSource) {
+  Pipelines p;
+  gpu::ScopeExit cleanup([&] {
+    if (std::uncaught_exceptions() > 0) destroyPipelines(device, p);
+  });
+  const gpu::DescriptorBinding meshBindings[] = {{SPEC_HOST_MESH_POSITIONS, kStorage, kAll},
+                                                 {SPEC_HOST_MESH_NORMALS, kStorage, kAll},
+                                                 {SPEC_HOST_MESH_UVS, kStorage, kAll},
+                                                 {SPEC_HOST_MESH_INDICES, kStorage, kAll}};
+  p.meshSet = gpu::createDescriptorSetLayout(device, meshBindings);
+  const gpu::DescriptorBinding computeBindings[] = {
+      {SPEC_HOST_COMPUTE_RESULTS, kStorage, kCompute},
+      {SPEC_HOST_COMPUTE_COMPACTED, kStorage, kCompute},
+      {SPEC_HOST_COMPUTE_COMMANDS, kStorage, kCompute},
+      {SPEC_HOST_COMPUTE_LOCAL, kStorage, kCompute},
+      {SPEC_HOST_COMPUTE_INSTANCES, kStorage, kCompute}};
+  p.computeSet = gpu::createDescriptorSetLayout(device, computeBindings);
+  const gpu::DescriptorBinding drawBindings[] = {
+      {SPEC_HOST_DRAW_INSTANCES, kStorage, kGraphics},
+      {SPEC_HOST_DRAW_RESULTS, kStorage, kVertex},
+      {SPEC_HOST_DRAW_LIGHTS, kStorage, kFragment},
+      {SPEC_HOST_DRAW_SHADOWS, kStorage, kFragment},
+      {SPEC_HOST_DRAW_SHADOW_MATRICES, kStorage, kFragment},
+      {SPEC_HOST_DRAW_SHADOW_MAP, kSampled, kFragment},
+      {SPEC_HOST_DRAW_BACK_DEPTH, kSampled, kFragment},
+      {SPEC_HOST_DRAW_MASK, kSampled, kFragment},
+      {SPEC_HOST_DRAW_REFLECTION, kSampled, kFragment}};
+  p.drawSet = gpu::createDescriptorSetLayout(device, drawBindings);
+  const gpu::DescriptorBinding texture{SPEC_HOST_DRAW_BASE_COLOR, kSampled, kFragment};
+  p.textureSet = gpu::createDescriptorSetLayout(device, {&texture, 1});
+
+  const VkDescriptorSetLayout computeSets[] = {p.meshSet, p.computeSet};
+  const VkPushConstantRange computePush{kCompute, 0, sizeof(gpu_shared::HostComputePush)};
+  p.computeLayout = gpu::createPipelineLayout(device, computeSets, {&computePush, 1});
+  const VkDescriptorSetLayout drawSets[] = {p.meshSet, p.drawSet, p.textureSet};
+  const VkPushConstantRange drawPush{kGraphics, 0, sizeof(gpu_shared::HostDrawPush)};
+  p.drawLayout = gpu::createPipelineLayout(device, drawSets, {&drawPush, 1});
+
+  {
+    Module transform(device, spv_host_transform_comp);
+    Module toWorld(device, spv_host_results_to_world_comp);
+    Module compact(device, spv_host_compact_comp);
+    p.transform = gpu::createComputePipeline(device, p.computeLayout, transform.module, nullptr,
+                                             "main", cache);
+    p.resultsToWorld = gpu::createComputePipeline(device, p.computeLayout, toWorld.module,
+                                                  nullptr, "main", cache);
+    p.compact = gpu::createComputePipeline(device, p.computeLayout, compact.module, nullptr,
+                                           "main", cache);
+  }
+  gpu::GraphicsPipelineDesc moduleTarget;  // reflected radiance + the module's depth-stencil
+  moduleTarget.colorFormats = {kReflectionFormat};
+  moduleTarget.depthFormat = depthStencilFormat;
+  moduleTarget.stencilFormat = depthStencilFormat;
+  moduleTarget.cache = cache;
+  Module reflector(device, spv_host_reflector_vert);
+  {
+    // The frontmost back faces (front faces culled), depth only.
+    for (uint32_t mirrored = 0; mirrored < 2; ++mirrored) {
+      gpu::GraphicsPipelineDesc desc;
+      desc.vertexShader = reflector.module;
+      desc.cullMode = VK_CULL_MODE_FRONT_BIT;
+      desc.frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+      desc.depthFormat = kBackDepthFormat;
+      desc.cache = cache;
+      p.backFaces[mirrored] = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+    }
+  }
+  {
+    // Stencil 1 where the mask source says the reflector is the visible surface.
+    const bool fromIds = maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
+    Module fullscreen(device, spv_reflection_fullscreen_vert);
+    Module maskIds(device, spv_host_mask_id_frag);
+    Module maskDepth(device, spv_host_mask_depth_frag);
+    gpu::GraphicsPipelineDesc desc = moduleTarget;
+    desc.vertexShader = fromIds ? fullscreen.module : reflector.module;
+    desc.fragmentShader = fromIds ? maskIds.module : maskDepth.module;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthTest = false;
+    desc.depthWrite = false;
+    desc.stencilTest = true;
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_ALWAYS, VK_STENCIL_OP_REPLACE, 1);
+    desc.stencilBack = desc.stencilFront;
+    desc.colorWrite = false;
+    p.mask = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+  }
+  {
+    // The reflected scene, depth from |PV|, inside the stencil. Reflection
+    // reverses orientation and open meshes are two-sided: no culling.
+    Module vertex(device, spv_host_reflected_vert);
+    Module fragment(device, spv_host_reflected_frag);
+    gpu::GraphicsPipelineDesc desc = moduleTarget;
+    desc.vertexShader = vertex.module;
+    desc.fragmentShader = fragment.module;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthCompare = VK_COMPARE_OP_LESS;
+    desc.stencilTest = true;
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
+    desc.stencilBack = desc.stencilFront;
+    p.reflected = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+  }
+  {
+    // The reflector again onto the host's colour target, adding its
+    // reflection; the depth test keeps its frontmost surface.
+    Module fragment(device, spv_host_composite_frag);
+    gpu::GraphicsPipelineDesc desc = moduleTarget;
+    desc.colorFormats = {colorFormat};
+    desc.vertexShader = reflector.module;
+    desc.fragmentShader = fragment.module;
+    desc.cullMode = VK_CULL_MODE_NONE;
+    desc.depthCompare = VK_COMPARE_OP_LESS;
+    desc.stencilTest = true;
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
+    desc.stencilBack = desc.stencilFront;
+    desc.blend = gpu::BlendMode::Additive;
+    p.composite = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+  }
+  return p;
+}
+
+void destroyPipelines(VkDevice device, Pipelines& p) {
+  const VkPipeline pipelines[] = {p.transform, p.resultsToWorld, p.compact, p.backFaces[0],
+                                  p.backFaces[1], p.mask, p.reflected, p.composite};
+  for (VkPipeline pipeline : pipelines)
+    if (pipeline) vkDestroyPipeline(device, pipeline, nullptr);
+  if (p.computeLayout) vkDestroyPipelineLayout(device, p.computeLayout, nullptr);
+  if (p.drawLayout) vkDestroyPipelineLayout(device, p.drawLayout, nullptr);
+  const VkDescriptorSetLayout layouts[] = {p.meshSet, p.computeSet, p.drawSet, p.textureSet};
+  for (VkDescriptorSetLayout layout : layouts)
+    if (layout) vkDestroyDescriptorSetLayout(device, layout, nullptr);
+  p = Pipelines{};
+}
+
+}  // namespace spec::reflection::api

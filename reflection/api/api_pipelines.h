@@ -1,0 +1,18 @@
+#pragma once
+// The host-API passes' descriptor layouts and pipelines, created once per
+// context for the host's colour format and the module's depth-stencil format.
+// Internal to reflection/api.
+#include <vulkan/vulkan.h>
+
+#include "reflection/api/api_state.h"
+
+namespace spec::reflection::api {
+
+inline constexpr VkFormat kReflectionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+inline constexpr VkFormat kBackDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat colorFormat,
+                          VkFormat depthStencilFormat, SpecularMaskSource maskSource);
+void destroyPipelines(VkDevice device, Pipelines& pipelines);
+
+}  // namespace spec::reflection::api

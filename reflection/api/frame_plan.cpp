@@ -1,0 +1,369 @@
+#include "reflection/api/frame_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/gpu/descriptors.h"
+#include "reflection/api/api_errors.h"
+#include "reflection/api/frame_slot.h"
+#include "engine/base/error.h"
+#include "reflection/shape/ellipsoid_transform.h"
+#include "reflection/solver/reflector_model.h"
+#include "shared/render_types.h"
+#include "shared/shading.h"
+
+namespace spec::reflection::api {
+namespace {
+
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+static_assert(sizeof(SpecularLight) == sizeof(gpu_shared::LightData), "SpecularLight is LightData");
+static_assert(sizeof(SpecularLightShadow) == sizeof(gpu_shared::LightShadow),
+              "SpecularLightShadow is LightShadow");
+
+[[noreturn]] void bad(const std::string& message) {
+  apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, message);
+}
+
+glm::mat4 matrix(const float* m, const std::string& name) {
+  for (int i = 0; i < 16; ++i)
+    if (!std::isfinite(m[i])) bad(name + " is not finite");
+  return glm::make_mat4(m);
+}
+
+// The uniform scale of a similarity (rotation, translation, uniform positive
+// scale), or an error naming `name`.
+float similarityScale(const glm::mat4& m, const std::string& name) {
+  const glm::mat3 a(m);
+  const float scale = glm::length(a[0]);
+  const float tolerance = 1e-4f;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(glm::length(a[i]) - scale) > tolerance * scale)
+      bad(name + " is not a similarity (its axes have different lengths)");
+    for (int j = i + 1; j < 3; ++j)
+      if (std::abs(glm::dot(a[i], a[j])) > tolerance * scale * scale)
+        bad(name + " is not a similarity (its axes are not orthogonal)");
+  }
+  if (!(scale > 0.0f) || glm::determinant(a) <= 0.0f)
+    bad(name + " is degenerate or mirrors (determinant <= 0)");
+  if (m[0][3] != 0.0f || m[1][3] != 0.0f || m[2][3] != 0.0f || m[3][3] != 1.0f)
+    bad(name + " is not affine (its last row is not 0 0 0 1)");
+  return scale;
+}
+
+// False when the sphere lies entirely outside one clip plane of
+// `viewProjection` (Vulkan clip space, 0 <= z <= w).
+bool sphereOnScreen(const glm::mat4& viewProjection, const glm::vec3& center, float radius) {
+  const glm::mat4 t = glm::transpose(viewProjection);
+  const glm::vec4 planes[] = {t[3] + t[0], t[3] - t[0], t[3] + t[1], t[3] - t[1], t[2], t[3] - t[2]};
+  for (const glm::vec4& plane : planes) {
+    const float length = glm::length(glm::vec3(plane));
+    if (length == 0.0f) continue;
+    if (glm::dot(glm::vec3(plane), center) + plane.w < -radius * length) return false;
+  }
+  return true;
+}
+
+void checkProjection(const glm::mat4& p) {
+  if (p[2][3] != -1.0f || p[3][3] != 0.0f || p[0][0] == 0.0f || p[1][1] == 0.0f)
+    bad("frame.projection is not a right-handed perspective projection (column 2 row 3 must be "
+        "-1, column 3 row 3 0)");
+  // NDC depth (p22 z + p32) / -z at view distances 1 and 2: it must grow.
+  const float near = (p[2][2] * -1.0f + p[3][2]) / 1.0f;
+  const float far = (p[2][2] * -2.0f + p[3][2]) / 2.0f;
+  if (!(far > near)) bad("frame.projection maps far points to smaller depth (reversed Z is not supported)");
+}
+
+gpu_shared::HostInstance drawEntry(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld,
+                                   const SpecularMaterial& material, uint32_t resultBase,
+                                   uint32_t compactedFirst) {
+  const SpecularMeshDesc& d = mesh.desc;
+  gpu_shared::HostInstance h{};
+  h.objectToWorld = objectToWorld;
+  h.normalToWorld = glm::mat4(glm::transpose(glm::inverse(glm::mat3(objectToWorld))));
+  h.baseColor = glm::vec4(glm::make_vec3(material.baseColor), 1.0f);
+  h.emissive = glm::vec4(glm::make_vec3(material.emissive), 0.0f);
+  h.metallic = material.metallic;
+  h.roughness = material.roughness;
+  h.resultBase = resultBase;
+  h.firstVertex = d.firstVertex;
+  h.positionOffset = uint32_t(d.positions.offset / 4);
+  h.positionStride = d.positions.stride / 4;
+  h.normalOffset = uint32_t(d.normals.offset / 4);
+  h.normalStride = d.normals.stride / 4;
+  h.hasUv = d.uvs.buffer ? 1u : 0u;
+  h.uvOffset = d.uvs.buffer ? uint32_t(d.uvs.offset / 4) : 0u;
+  h.uvStride = d.uvs.buffer ? d.uvs.stride / 4 : 0u;
+  h.indexOffset = uint32_t(d.indexOffset / 4);
+  h.index16 = d.indexType == VK_INDEX_TYPE_UINT16 ? 1u : 0u;
+  h.triangleCount = d.indexCount / 3;
+  h.compactedFirst = compactedFirst;
+  return h;
+}
+
+void checkMaterial(const SpecularMaterial& m, const SpecularMesh_T& mesh, const std::string& name) {
+  const float values[] = {m.baseColor[0], m.baseColor[1], m.baseColor[2], m.emissive[0],
+                          m.emissive[1],  m.emissive[2],  m.metallic,     m.roughness};
+  for (float v : values)
+    if (!std::isfinite(v)) bad(name + ".material has a non-finite factor");
+  if (m.baseColorView && !m.baseColorSampler) bad(name + ".material.baseColorView has no sampler");
+  if (m.baseColorView && !mesh.desc.uvs.buffer)
+    bad(name + ".material.baseColorView is set but its mesh has no uvs");
+}
+
+const SpecularMesh_T& liveMesh(const SpecularContext_T& c, SpecularMesh mesh, const std::string& name) {
+  if (!mesh || mesh->owner != &c || mesh->destroyed) bad(name + " is not a live mesh of this context");
+  return *mesh;
+}
+
+}  // namespace
+
+FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
+  FramePlan plan;
+  plan.frame = &f;
+  if (f.frameSlot >= c.desc.framesInFlight)
+    bad("frame.frameSlot " + std::to_string(f.frameSlot) + " is not below framesInFlight " +
+        std::to_string(c.desc.framesInFlight));
+  plan.slotIndex = f.frameSlot;
+  if (f.extent.width == 0 || f.extent.height == 0) bad("frame.extent is empty");
+  if (!f.colorImage || !f.colorView || !f.maskView) bad("frame.colorImage, colorView and maskView must be set");
+  if (f.instanceCount > 0 && !f.instances) bad("frame.instances is null");
+  if (f.reflectorCount > 0 && !f.reflectors) bad("frame.reflectors is null");
+  if (f.lightCount > 0 && !f.lights) bad("frame.lights is null");
+  if (!(f.maskDepthTolerance >= 0.0f) || !std::isfinite(f.maskDepthTolerance))
+    bad("frame.maskDepthTolerance must be finite and not negative");
+
+  const glm::mat4 view = matrix(f.view, "frame.view");
+  const glm::mat4 projection = matrix(f.projection, "frame.projection");
+  checkProjection(projection);
+  plan.viewProjection = projection * view;
+  plan.eye = glm::vec3(glm::inverse(view)[3]);
+  plan.projection22 = projection[2][2];
+  plan.projection32 = projection[3][2];
+  // Focal length in pixels; a pinhole's density grows as 1 / cos^2 off axis,
+  // so the corners (half-diagonal) give the largest.
+  const float focal = std::abs(projection[1][1]) * 0.5f * float(f.extent.height);
+  const float halfDiagonalSquared =
+      0.25f * (float(f.extent.width) * float(f.extent.width) +
+               float(f.extent.height) * float(f.extent.height));
+  const SolverView worldView{plan.eye, focal + halfDiagonalSquared / focal};
+
+  uint64_t vertices = 0, indices = 0;
+  plan.objectToWorld.resize(f.instanceCount);
+  for (uint32_t i = 0; i < f.instanceCount; ++i) {
+    const std::string name = "frame.instances[" + std::to_string(i) + "]";
+    const SpecularInstance& instance = f.instances[i];
+    const SpecularMesh_T& mesh = liveMesh(c, instance.mesh, name + ".mesh");
+    checkMaterial(instance.material, mesh, name);
+    plan.objectToWorld[i] = matrix(instance.objectToWorld, name + ".objectToWorld");
+    if (std::abs(glm::determinant(glm::mat3(plan.objectToWorld[i]))) == 0.0f)
+      bad(name + ".objectToWorld is singular");
+    plan.drawn.push_back(drawEntry(mesh, plan.objectToWorld[i], instance.material,
+                                   uint32_t(vertices), uint32_t(indices)));
+    vertices += mesh.desc.vertexCount;
+    indices += mesh.desc.indexCount;
+    if (vertices > UINT32_MAX || indices > UINT32_MAX)
+      bad("frame.instances: more than 2^32 - 1 vertices or indices in all");
+  }
+  plan.worldVertices = uint32_t(vertices);
+  plan.indices = uint32_t(indices);
+
+  for (uint32_t r = 0; r < f.reflectorCount; ++r) {
+    const std::string name = "frame.reflectors[" + std::to_string(r) + "]";
+    const SpecularReflector& host = f.reflectors[r];
+    PlannedReflector& x = plan.reflectors.emplace_back();
+    x.host = &host;
+    if (!host.shape || host.shape->owner != &c || host.shape->destroyed)
+      bad(name + ".shape is not a live reflector shape of this context");
+    x.shape = host.shape;
+    const SpecularMesh_T& mesh = liveMesh(c, host.mesh, name + ".mesh");
+    checkMaterial(host.material, mesh, name);
+    if (host.instance != UINT32_MAX && host.instance >= f.instanceCount)
+      bad(name + ".instance " + std::to_string(host.instance) + " is out of range (" +
+          std::to_string(f.instanceCount) + " instances)");
+    const glm::mat4 objectToWorld = matrix(host.objectToWorld, name + ".objectToWorld");
+    x.drawEntry = uint32_t(plan.drawn.size());
+    plan.drawn.push_back(drawEntry(mesh, objectToWorld, host.material, 0, 0));
+    x.cubeMap = x.shape->kind == SPECULAR_REFLECTOR_MESH;
+    ReflectorModel model = x.shape->model;
+    glm::vec3 center;
+    float radius;
+    if (x.cubeMap) {
+      // The cube map is in the reflector's own space: solve there.
+      x.localToWorld = objectToWorld;
+      x.scale = similarityScale(objectToWorld, name + ".objectToWorld");
+      x.worldToLocal = glm::inverse(objectToWorld);
+      center = glm::vec3(objectToWorld * glm::vec4(x.shape->boundsCenter, 1.0f));
+      radius = x.scale * x.shape->boundsRadius;
+    } else {
+      // An ellipsoid's affine image is an ellipsoid: solve in world space.
+      Ellipsoid world;
+      try {
+        world = transformEllipsoid(x.shape->ellipsoid, objectToWorld);
+      } catch (const Error& error) {
+        bad(name + ".objectToWorld: " + error.what());
+      }
+      model = analyticReflector(world, glm::vec3(objectToWorld * glm::vec4(x.shape->origin, 1.0f)),
+                                x.shape->side);
+      center = world.center;
+      radius = std::max({world.radii.x, world.radii.y, world.radii.z});
+    }
+    x.depthScale = std::max(radius, 1e-6f);
+    x.onScreen = plan.worldVertices > 0 && sphereOnScreen(plan.viewProjection, center, radius);
+    if (!x.onScreen) continue;
+    const SolverView localView{glm::vec3(x.worldToLocal * glm::vec4(plan.eye, 1.0f)),
+                               worldView.pixelsPerRadian};
+    x.params = makeSolverParams(model, localView, c.solver, plan.worldVertices);
+  }
+
+  plan.lightCount = f.lightCount;
+  const SpecularShadowMaps& s = f.shadows;
+  if (s.depthArrayView) {
+    if (s.layerCount == 0 || !s.layerMatrices) bad("frame.shadows: layerCount and layerMatrices must be set");
+    if (f.lightCount > 0 && !s.lightShadows) bad("frame.shadows.lightShadows is null");
+    for (uint32_t i = 0; i < f.lightCount; ++i) {
+      const SpecularLightShadow& ls = s.lightShadows[i];
+      if (ls.layerCount != 0 && ls.layerCount != 1 && ls.layerCount != 6)
+        bad("frame.shadows.lightShadows[" + std::to_string(i) + "].layerCount must be 0, 1 or 6");
+      if (uint64_t(ls.firstLayer) + ls.layerCount > s.layerCount)
+        bad("frame.shadows.lightShadows[" + std::to_string(i) + "] names layers beyond layerCount " +
+            std::to_string(s.layerCount));
+    }
+  }
+  return plan;
+}
+
+namespace {
+
+// One set per distinct mesh and per distinct base colour image this frame.
+class SetCache {
+ public:
+  SetCache(SpecularContext_T& c, FrameSlot& slot) : c_(c), slot_(slot) {}
+
+  VkDescriptorSet mesh(const SpecularMesh_T& mesh) {
+    auto [it, added] = meshes_.try_emplace(&mesh, VK_NULL_HANDLE);
+    if (!added) return it->second;
+    const SpecularMeshDesc& d = mesh.desc;
+    it->second = gpu::allocateDescriptorSet(c_.gpu.device, slot_.pool, c_.pipelines.meshSet);
+    gpu::DescriptorWriter(it->second)
+        .buffer(SPEC_HOST_MESH_POSITIONS, kStorage, d.positions.buffer)
+        .buffer(SPEC_HOST_MESH_NORMALS, kStorage, d.normals.buffer)
+        .buffer(SPEC_HOST_MESH_UVS, kStorage, d.uvs.buffer ? d.uvs.buffer : d.positions.buffer)
+        .buffer(SPEC_HOST_MESH_INDICES, kStorage, d.indexBuffer)
+        .update(c_.gpu.device);
+    return it->second;
+  }
+
+  VkDescriptorSet texture(const SpecularMaterial& m) {
+    const std::pair<VkImageView, VkSampler> key =
+        m.baseColorView ? std::make_pair(m.baseColorView, m.baseColorSampler)
+                        : std::make_pair(c_.white.view, c_.pointSampler);
+    auto [it, added] = textures_.try_emplace(key, VK_NULL_HANDLE);
+    if (!added) return it->second;
+    it->second = gpu::allocateDescriptorSet(c_.gpu.device, slot_.pool, c_.pipelines.textureSet);
+    gpu::DescriptorWriter(it->second)
+        .image(SPEC_HOST_DRAW_BASE_COLOR, kSampled, key.first, kReadOnly, key.second)
+        .update(c_.gpu.device);
+    return it->second;
+  }
+
+ private:
+  SpecularContext_T& c_;
+  FrameSlot& slot_;
+  std::map<const SpecularMesh_T*, VkDescriptorSet> meshes_;
+  std::map<std::pair<VkImageView, VkSampler>, VkDescriptorSet> textures_;
+};
+
+uint32_t distinctTextures(const SpecularFrameDesc& f) {
+  std::vector<VkImageView> views;
+  for (uint32_t i = 0; i < f.instanceCount; ++i) views.push_back(f.instances[i].material.baseColorView);
+  for (uint32_t i = 0; i < f.reflectorCount; ++i) views.push_back(f.reflectors[i].material.baseColorView);
+  std::sort(views.begin(), views.end());
+  return uint32_t(std::unique(views.begin(), views.end()) - views.begin()) + 1;
+}
+
+void writeUploads(const FramePlan& plan, FrameSlot& slot) {
+  const SpecularFrameDesc& f = *plan.frame;
+  std::memcpy(slot.instances.mapped, plan.drawn.data(),
+              plan.drawn.size() * sizeof(gpu_shared::HostInstance));
+  if (f.lightCount > 0)
+    std::memcpy(slot.lights.mapped, f.lights, f.lightCount * sizeof(SpecularLight));
+  auto* shadows = static_cast<gpu_shared::LightShadow*>(slot.lightShadows.mapped);
+  for (uint32_t i = 0; i < f.lightCount; ++i) {
+    shadows[i] = gpu_shared::LightShadow{};  // unshadowed unless the host's maps say otherwise
+    if (f.shadows.depthArrayView) std::memcpy(&shadows[i], &f.shadows.lightShadows[i], sizeof(shadows[i]));
+  }
+  if (f.shadows.depthArrayView)
+    std::memcpy(slot.shadowMatrices.mapped, f.shadows.layerMatrices,
+                size_t(f.shadows.layerCount) * 16 * sizeof(float));
+  auto* commands = static_cast<VkDrawIndexedIndirectCommand*>(slot.initialCommands.mapped);
+  for (uint32_t i = 0; i < f.instanceCount; ++i)
+    commands[i] = {0, 1, plan.drawn[i].compactedFirst, 0, i};
+}
+
+}  // namespace
+
+void bindFrame(SpecularContext_T& c, FramePlan& plan) {
+  const SpecularFrameDesc& f = *plan.frame;
+  FrameSlot& slot = c.slots[plan.slotIndex];
+  SlotNeeds needs;
+  needs.extent = f.extent;
+  needs.reflectors = uint32_t(plan.reflectors.size());
+  needs.worldVertices = plan.worldVertices;
+  needs.indices = plan.indices;
+  needs.instances = f.instanceCount;
+  needs.drawn = uint32_t(plan.drawn.size());
+  needs.lights = f.lightCount;
+  needs.shadowLayers = f.shadows.depthArrayView ? f.shadows.layerCount : 0;
+  needs.meshSets = f.instanceCount + f.reflectorCount;
+  needs.textureSets = distinctTextures(f);
+  prepareFrameSlot(c, slot, needs);
+  writeUploads(plan, slot);
+
+  SetCache cache(c, slot);
+  for (uint32_t i = 0; i < f.instanceCount; ++i) {
+    plan.instanceMeshSets.push_back(cache.mesh(*f.instances[i].mesh));
+    plan.instanceTextureSets.push_back(cache.texture(f.instances[i].material));
+  }
+  const VkDevice device = c.gpu.device;
+  const VkImageView shadowView = f.shadows.depthArrayView ? f.shadows.depthArrayView : c.noShadowsArrayView;
+  const VkImageLayout shadowLayout = f.shadows.depthArrayView ? f.shadows.layout : kReadOnly;
+  for (uint32_t r = 0; r < plan.reflectors.size(); ++r) {
+    PlannedReflector& x = plan.reflectors[r];
+    if (!x.onScreen) continue;
+    const SlotReflector& buffers = slot.reflectors[r];
+    x.meshSet = cache.mesh(*x.host->mesh);
+    x.textureSet = cache.texture(x.host->material);
+    x.computeSet = gpu::allocateDescriptorSet(device, slot.pool, c.pipelines.computeSet);
+    gpu::DescriptorWriter(x.computeSet)
+        .buffer(SPEC_HOST_COMPUTE_RESULTS, kStorage, buffers.results.buffer)
+        .buffer(SPEC_HOST_COMPUTE_COMPACTED, kStorage, buffers.compacted.buffer)
+        .buffer(SPEC_HOST_COMPUTE_COMMANDS, kStorage, buffers.commands.buffer)
+        .buffer(SPEC_HOST_COMPUTE_LOCAL, kStorage, buffers.local.buffer)
+        .buffer(SPEC_HOST_COMPUTE_INSTANCES, kStorage, slot.instances.buffer)
+        .update(device);
+    x.drawSet = gpu::allocateDescriptorSet(device, slot.pool, c.pipelines.drawSet);
+    gpu::DescriptorWriter(x.drawSet)
+        .buffer(SPEC_HOST_DRAW_INSTANCES, kStorage, slot.instances.buffer)
+        .buffer(SPEC_HOST_DRAW_RESULTS, kStorage, buffers.results.buffer)
+        .buffer(SPEC_HOST_DRAW_LIGHTS, kStorage, slot.lights.buffer)
+        .buffer(SPEC_HOST_DRAW_SHADOWS, kStorage, slot.lightShadows.buffer)
+        .buffer(SPEC_HOST_DRAW_SHADOW_MATRICES, kStorage, slot.shadowMatrices.buffer)
+        .image(SPEC_HOST_DRAW_SHADOW_MAP, kSampled, shadowView, shadowLayout, c.shadowSampler)
+        .image(SPEC_HOST_DRAW_BACK_DEPTH, kSampled, slot.backDepth.depthView, kReadOnly, c.pointSampler)
+        .image(SPEC_HOST_DRAW_MASK, kSampled, f.maskView, f.maskLayout, c.pointSampler)
+        .image(SPEC_HOST_DRAW_REFLECTION, kSampled, slot.reflection.view, kReadOnly, c.pointSampler)
+        .update(device);
+    const bool cube = x.shape->model.evaluation == ReflectorEvaluation::CubeMap;
+    x.solverSet = bindSolverBuffers(device, c.solverPass, slot.pool, buffers.local.buffer,
+                                    buffers.results.buffer, cube ? &x.shape->cube : nullptr);
+  }
+}
+
+}  // namespace spec::reflection::api

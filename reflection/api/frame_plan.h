@@ -1,0 +1,63 @@
+#pragma once
+// The CPU half of specularRecordFrame: the host's frame description checked
+// and turned into what the recording needs (world-vertex numbering, the
+// HostInstance array, solver parameters per reflector, descriptor sets).
+// Building a plan records nothing, so a refused frame leaves the host's command
+// buffer untouched. Internal to reflection/api.
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "reflection/api/api_state.h"
+#include "reflection/solver/solver_pass.h"
+#include "shared/host_api.h"
+#include "shared/solver_types.h"
+
+namespace spec::reflection::api {
+
+struct PlannedReflector {
+  const SpecularReflector* host = nullptr;
+  SpecularReflectorShape shape = nullptr;
+  glm::mat4 localToWorld{1.0f};
+  glm::mat4 worldToLocal{1.0f};
+  float scale = 1.0f;
+  bool cubeMap = false;  // solved in its own space (else in world space)
+  bool onScreen = false;
+  gpu_shared::SolverParams params{};
+  float depthScale = 1.0f;
+  uint32_t drawEntry = 0;  // its HostInstance
+  VkDescriptorSet computeSet = VK_NULL_HANDLE;
+  VkDescriptorSet drawSet = VK_NULL_HANDLE;
+  SolverBindings solverSet;
+  VkDescriptorSet meshSet = VK_NULL_HANDLE;
+  VkDescriptorSet textureSet = VK_NULL_HANDLE;
+};
+
+struct FramePlan {
+  const SpecularFrameDesc* frame = nullptr;
+  uint32_t slotIndex = 0;
+  glm::mat4 viewProjection{1.0f};
+  glm::vec3 eye{0.0f};
+  float projection22 = 0.0f;
+  float projection32 = 0.0f;
+  uint32_t worldVertices = 0;
+  uint32_t indices = 0;
+  std::vector<glm::mat4> objectToWorld;        // per host instance
+  std::vector<gpu_shared::HostInstance> drawn;  // instances, then reflectors
+  std::vector<VkDescriptorSet> instanceMeshSets;     // per host instance
+  std::vector<VkDescriptorSet> instanceTextureSets;  // per host instance
+  std::vector<PlannedReflector> reflectors;
+  uint32_t lightCount = 0;
+};
+
+// Throws ApiError (INVALID_ARGUMENT and the field) for a bad description.
+FramePlan planFrame(SpecularContext_T& context, const SpecularFrameDesc& frame);
+
+// Sizes the slot, writes its upload buffers and allocates its sets for `plan`.
+void bindFrame(SpecularContext_T& context, FramePlan& plan);
+
+}  // namespace spec::reflection::api

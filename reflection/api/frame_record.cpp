@@ -1,0 +1,387 @@
+// specularRecordFrame and specularCmdCopySolverResults: the GPU half, recorded
+// into the host's command buffer from a FramePlan (see frame_plan.h).
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/gpu/rendering.h"
+#include "reflection/api/api_errors.h"
+#include "reflection/api/api_pipelines.h"
+#include "reflection/api/frame_plan.h"
+
+namespace spec::reflection::api {
+namespace {
+
+constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+constexpr VkImageLayout kDepthAttachment = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+constexpr VkImageLayout kColorAttachment = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+constexpr VkImageAspectFlags kDepthStencilAspects =
+    VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+constexpr VkShaderStageFlags kGraphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+constexpr VkAccessFlags2 kStorageRead = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+constexpr VkAccessFlags2 kStorageWrite = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+constexpr uint32_t kLocalSize = SPEC_HOST_LOCAL_SIZE;
+
+uint32_t groups(uint32_t count) { return (count + kLocalSize - 1) / kLocalSize; }
+
+VkClearValue depthClear() {
+  VkClearValue clear{};
+  clear.depthStencil = {1.0f, 0};
+  return clear;
+}
+
+void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo* color,
+                    const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = color ? 1 : 0;
+  rendering.pColorAttachments = color;
+  rendering.pDepthAttachment = depth;
+  rendering.pStencilAttachment = stencil;
+  vkCmdBeginRendering(cmd, &rendering);
+  gpu::setViewportAndScissor(cmd, extent);
+}
+
+class Recorder {
+ public:
+  Recorder(SpecularContext_T& c, const FramePlan& plan, VkCommandBuffer cmd)
+      : c_(c), p_(c.pipelines), plan_(plan), f_(*plan.frame), slot_(c.slots[plan.slotIndex]),
+        cmd_(cmd) {}
+
+  void record() {
+    if (!c_.standInsCleared) clearStandIns();
+    timestamp(0, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+    const bool any = std::any_of(plan_.reflectors.begin(), plan_.reflectors.end(),
+                                 [](const PlannedReflector& x) { return x.onScreen; });
+    if (any) {
+      solve();
+      timestamp(1, kCompute);
+      compact();
+      timestamp(2, kCompute);
+      for (const PlannedReflector& x : plan_.reflectors) {
+        if (!x.onScreen) continue;
+        backFaces(x);
+        reflectedScene(x);
+        composite(x);
+      }
+    } else {
+      timestamp(1, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+      timestamp(2, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+    }
+    timestamp(3, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+  }
+
+ private:
+  void timestamp(uint32_t index, VkPipelineStageFlags2 stage) {
+    if (f_.timestampPool) vkCmdWriteTimestamp2(cmd_, stage, f_.timestampPool, f_.firstTimestamp + index);
+  }
+
+  // The 1x1 stand-ins (white base colour, far shadow depth), once per context.
+  void clearStandIns() {
+    gpu::transitionImage(cmd_, c_.white.image, VK_IMAGE_ASPECT_COLOR_BIT, gpu::image_use::Undefined,
+                         gpu::image_use::TransferDestination);
+    gpu::transitionImage(cmd_, c_.noShadows.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                         gpu::image_use::Undefined, gpu::image_use::TransferDestination);
+    const VkClearColorValue white{{1.0f, 1.0f, 1.0f, 1.0f}};
+    const VkImageSubresourceRange color{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cmd_, c_.white.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &white, 1, &color);
+    const VkClearDepthStencilValue far{1.0f, 0};
+    const VkImageSubresourceRange depth{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+    vkCmdClearDepthStencilImage(cmd_, c_.noShadows.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far,
+                                1, &depth);
+    gpu::transitionImage(cmd_, c_.white.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                         gpu::image_use::TransferDestination, gpu::image_use::FragmentSampled);
+    gpu::transitionImage(cmd_, c_.noShadows.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                         gpu::image_use::TransferDestination, gpu::image_use::FragmentSampled);
+    c_.standInsCleared = true;
+  }
+
+  void bindCompute(VkPipeline pipeline) {
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+  }
+  void bindComputeSets(VkDescriptorSet mesh, VkDescriptorSet reflector) {
+    if (mesh)
+      vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, p_.computeLayout, 0, 1, &mesh, 0,
+                              nullptr);
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_COMPUTE, p_.computeLayout, 1, 1, &reflector,
+                            0, nullptr);
+  }
+  void pushCompute(const gpu_shared::HostComputePush& push) {
+    vkCmdPushConstants(cmd_, p_.computeLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+  }
+
+  // Every instance's vertices into each reflector's space, the solve there,
+  // and its answers back to world space.
+  void solve() {
+    bindCompute(p_.transform);
+    for (const PlannedReflector& x : plan_.reflectors) {
+      if (!x.onScreen) continue;
+      for (uint32_t i = 0; i < f_.instanceCount; ++i) {
+        bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
+        gpu_shared::HostComputePush push{};
+        push.objectToLocal = x.worldToLocal * plan_.objectToWorld[i];
+        push.instance = i;
+        push.vertexCount = f_.instances[i].mesh->desc.vertexCount;
+        pushCompute(push);
+        vkCmdDispatch(cmd_, groups(push.vertexCount), 1, 1);
+      }
+    }
+    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead);
+    for (const PlannedReflector& x : plan_.reflectors)
+      if (x.onScreen) recordSolve(cmd_, c_.solverPass, x.solverSet, x.params);
+    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
+    bindCompute(p_.resultsToWorld);
+    for (const PlannedReflector& x : plan_.reflectors) {
+      if (!x.onScreen || !x.cubeMap) continue;  // analytic ones were solved in world space
+      bindComputeSets(VK_NULL_HANDLE, x.computeSet);
+      gpu_shared::HostComputePush push{};
+      push.objectToLocal = x.localToWorld;
+      push.lengthScale = x.scale;
+      push.resultCount = plan_.worldVertices;
+      pushCompute(push);
+      vkCmdDispatch(cmd_, groups(plan_.worldVertices), 1, 1);
+    }
+    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
+                       kCompute | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                       kStorageRead | VK_ACCESS_2_TRANSFER_READ_BIT);
+  }
+
+  // Per reflector, every other instance's triangles whose vertices converged.
+  void compact() {
+    for (uint32_t r = 0; r < plan_.reflectors.size(); ++r) {
+      if (!plan_.reflectors[r].onScreen || f_.instanceCount == 0) continue;
+      const VkBufferCopy copy{0, 0, f_.instanceCount * sizeof(VkDrawIndexedIndirectCommand)};
+      vkCmdCopyBuffer(cmd_, slot_.initialCommands.buffer, slot_.reflectors[r].commands.buffer, 1, &copy);
+    }
+    gpu::memoryBarrier(cmd_, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute,
+                       kStorageRead | kStorageWrite);
+    bindCompute(p_.compact);
+    for (const PlannedReflector& x : plan_.reflectors) {
+      if (!x.onScreen) continue;
+      for (uint32_t i = 0; i < f_.instanceCount; ++i) {
+        if (i == x.host->instance) continue;  // not in itself
+        bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
+        gpu_shared::HostComputePush push{};
+        push.instance = i;
+        push.command = i;
+        pushCompute(push);
+        vkCmdDispatch(cmd_, groups(plan_.drawn[i].triangleCount), 1, 1);
+      }
+    }
+    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
+                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
+                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT);
+  }
+
+  gpu_shared::HostDrawPush drawPush(const PlannedReflector& x) const {
+    gpu_shared::HostDrawPush push{};
+    push.viewProjection = plan_.viewProjection;
+    push.eye = plan_.eye;
+    push.instance = x.drawEntry;
+    push.depthScale = x.depthScale;
+    push.lightCount = plan_.lightCount;
+    push.maskId = x.host->maskId;
+    push.projection22 = plan_.projection22;
+    push.projection32 = plan_.projection32;
+    push.maskTolerance = f_.maskDepthTolerance > 0.0f ? f_.maskDepthTolerance : 1e-4f;
+    return push;
+  }
+
+  void bindDrawSets(const PlannedReflector& x, VkDescriptorSet mesh, VkDescriptorSet texture) {
+    const VkDescriptorSet sets[] = {mesh, x.drawSet, texture};
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.drawLayout, 0, 3, sets, 0,
+                            nullptr);
+    const gpu_shared::HostDrawPush push = drawPush(x);
+    vkCmdPushConstants(cmd_, p_.drawLayout, kGraphics, 0, sizeof(push), &push);
+  }
+
+  uint32_t reflectorIndexCount(const PlannedReflector& x) const {
+    return x.host->mesh->desc.indexCount;
+  }
+
+  // The frontmost back faces of a closed reflector (an open one keeps the
+  // cleared far depth: nothing is discarded), then ready for sampling.
+  void backFaces(const PlannedReflector& x) {
+    gpu::imageBarrier(cmd_, slot_.backDepth.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                      VK_IMAGE_LAYOUT_UNDEFINED, kDepthAttachment,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                      gpu::image_use::DepthStencilAttachment.stage,
+                      gpu::image_use::DepthStencilAttachment.access);
+    const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
+        slot_.backDepth.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
+    beginRendering(cmd_, f_.extent, nullptr, &depth, nullptr);
+    if (x.host->mesh->desc.closed) {
+      vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.backFaces[0]);
+      bindDrawSets(x, x.meshSet, x.textureSet);
+      vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
+    }
+    vkCmdEndRendering(cmd_);
+    gpu::imageBarrier(cmd_, slot_.backDepth.image, VK_IMAGE_ASPECT_DEPTH_BIT, kDepthAttachment,
+                      kReadOnly, gpu::image_use::DepthStencilAttachment.stage,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  }
+
+  // The stencil mask from the host's depth or ids, then the reflected scene in it.
+  void reflectedScene(const PlannedReflector& x) {
+    const VkImageMemoryBarrier2 discard[] = {
+        gpu::makeImageBarrier(slot_.reflection.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                              VK_IMAGE_LAYOUT_UNDEFINED, kColorAttachment,
+                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                              gpu::image_use::ColorAttachment.stage,
+                              gpu::image_use::ColorAttachment.access),
+        gpu::makeImageBarrier(slot_.depthStencil.image, kDepthStencilAspects,
+                              VK_IMAGE_LAYOUT_UNDEFINED, kDepthAttachment,
+                              gpu::image_use::DepthStencilAttachment.stage,
+                              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                              gpu::image_use::DepthStencilAttachment.stage,
+                              gpu::image_use::DepthStencilAttachment.access)};
+    gpu::pipelineBarrier(cmd_, {}, discard);
+    VkClearValue black{};
+    const VkRenderingAttachmentInfo color = gpu::renderingAttachment(
+        slot_.reflection.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
+    const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
+        slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
+    beginRendering(cmd_, f_.extent, &color, &depth, &depth);
+
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
+    bindDrawSets(x, x.meshSet, x.textureSet);
+    const bool fromIds = c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
+    vkCmdDraw(cmd_, fromIds ? 3 : reflectorIndexCount(x), 1, 0, 0);
+
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.reflected);
+    const uint32_t r = uint32_t(&x - plan_.reflectors.data());
+    vkCmdBindIndexBuffer(cmd_, slot_.reflectors[r].compacted.buffer, 0, VK_INDEX_TYPE_UINT32);
+    for (uint32_t i = 0; i < f_.instanceCount; ++i) {
+      if (i == x.host->instance) continue;
+      bindDrawSets(x, plan_.instanceMeshSets[i], plan_.instanceTextureSets[i]);
+      vkCmdDrawIndexedIndirect(cmd_, slot_.reflectors[r].commands.buffer,
+                               i * sizeof(VkDrawIndexedIndirectCommand), 1,
+                               sizeof(VkDrawIndexedIndirectCommand));
+    }
+    vkCmdEndRendering(cmd_);
+  }
+
+  // mirrorReflectance * reflected radiance added onto the host's colour target.
+  void composite(const PlannedReflector& x) {
+    const VkImageMemoryBarrier2 before[] = {
+        gpu::makeImageBarrier(slot_.reflection.image, VK_IMAGE_ASPECT_COLOR_BIT, kColorAttachment,
+                              kReadOnly, gpu::image_use::ColorAttachment.stage,
+                              VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT),
+        gpu::makeImageBarrier(slot_.depthStencil.image, kDepthStencilAspects, kDepthAttachment,
+                              kDepthAttachment, gpu::image_use::DepthStencilAttachment.stage,
+                              gpu::image_use::DepthStencilAttachment.access,
+                              gpu::image_use::DepthStencilAttachment.stage,
+                              gpu::image_use::DepthStencilAttachment.access),
+        // The host's (or the previous reflector's) colour writes first.
+        gpu::makeImageBarrier(f_.colorImage, VK_IMAGE_ASPECT_COLOR_BIT, kColorAttachment,
+                              kColorAttachment, gpu::image_use::ColorAttachment.stage,
+                              gpu::image_use::ColorAttachment.access,
+                              gpu::image_use::ColorAttachment.stage,
+                              gpu::image_use::ColorAttachment.access)};
+    gpu::pipelineBarrier(cmd_, {}, before);
+    const VkRenderingAttachmentInfo color =
+        gpu::renderingAttachment(f_.colorView, kColorAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
+    // Depth cleared for the reflector's own frontmost-surface test; stencil kept.
+    const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
+        slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
+    const VkRenderingAttachmentInfo stencil =
+        gpu::renderingAttachment(slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
+    beginRendering(cmd_, f_.extent, &color, &depth, &stencil);
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.composite);
+    bindDrawSets(x, x.meshSet, x.textureSet);
+    vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
+    vkCmdEndRendering(cmd_);
+  }
+
+  SpecularContext_T& c_;
+  const Pipelines& p_;
+  const FramePlan& plan_;
+  const SpecularFrameDesc& f_;
+  FrameSlot& slot_;
+  VkCommandBuffer cmd_;
+};
+
+// The slot's previous frame has finished: what waited for it goes now.
+void beginSlot(SpecularContext_T& c, uint32_t slotIndex) {
+  const uint32_t bit = 1u << slotIndex;
+  std::vector<Deferred> kept;
+  std::vector<Deferred> due;
+  for (Deferred& d : c.deferred) {
+    d.pendingSlots &= ~bit;
+    (d.pendingSlots == 0 ? due : kept).push_back(std::move(d));
+  }
+  c.deferred = std::move(kept);
+  for (Deferred& d : due) d.release();
+  for (gpu::Buffer& b : c.slotStaging[slotIndex]) gpu::destroyBuffer(c.gpu.device, b);
+  c.slotStaging[slotIndex] = std::move(c.pendingStaging);
+  c.pendingStaging.clear();
+}
+
+}  // namespace
+}  // namespace spec::reflection::api
+
+using namespace spec::reflection::api;
+
+extern "C" {
+
+SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
+                                   const SpecularFrameDesc* frame, SpecularFrameStats* stats) {
+  if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
+  return guarded(context->desc.log, context->desc.logUserData, "specularRecordFrame", [&] {
+    if (!commandBuffer) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer is null");
+    checkStruct(frame, SPECULAR_STRUCT_TYPE_FRAME_DESC, sizeof(SpecularFrameDesc), "frame");
+    if (stats)
+      checkStruct(stats, SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats), "stats");
+    FramePlan plan = planFrame(*context, *frame);
+    beginSlot(*context, plan.slotIndex);
+    bindFrame(*context, plan);
+    Recorder(*context, plan, commandBuffer).record();
+    FrameSlot& slot = context->slots[plan.slotIndex];
+    slot.worldVertexCount = plan.worldVertices;
+    slot.onScreen.assign(plan.reflectors.size(), false);
+    uint32_t onScreen = 0;
+    for (size_t r = 0; r < plan.reflectors.size(); ++r) {
+      slot.onScreen[r] = plan.reflectors[r].onScreen;
+      onScreen += plan.reflectors[r].onScreen ? 1 : 0;
+    }
+    slot.recorded = true;
+    if (stats) {
+      stats->reflectorsOnScreen = onScreen;
+      stats->solvedVertices = onScreen * plan.worldVertices;
+    }
+  });
+}
+
+SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
+                                            uint32_t frameSlot, uint32_t reflectorIndex,
+                                            VkBuffer dst, VkDeviceSize dstOffset,
+                                            VkDeviceSize* bytesWritten) {
+  if (bytesWritten) *bytesWritten = 0;
+  if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
+  return guarded(context->desc.log, context->desc.logUserData, "specularCmdCopySolverResults", [&] {
+    if (!commandBuffer || !dst) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer and dst must be set");
+    if (frameSlot >= context->slots.size())
+      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "frameSlot " + std::to_string(frameSlot) + " is out of range");
+    const FrameSlot& slot = context->slots[frameSlot];
+    if (!slot.recorded) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "no frame was recorded in this slot");
+    if (reflectorIndex >= slot.onScreen.size())
+      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "reflectorIndex " + std::to_string(reflectorIndex) +
+                                                   " is out of range (" +
+                                                   std::to_string(slot.onScreen.size()) +
+                                                   " reflectors in the slot's frame)");
+    if (!slot.onScreen[reflectorIndex] || slot.worldVertexCount == 0) return;
+    const VkDeviceSize bytes = VkDeviceSize(slot.worldVertexCount) * sizeof(spec::gpu_shared::SolverResult);
+    const VkBufferCopy copy{0, dstOffset, bytes};
+    vkCmdCopyBuffer(commandBuffer, slot.reflectors[reflectorIndex].results.buffer, dst, 1, &copy);
+    if (bytesWritten) *bytesWritten = bytes;
+  });
+}
+
+}  // extern "C"

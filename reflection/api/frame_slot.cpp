@@ -1,0 +1,113 @@
+#include "reflection/api/frame_slot.h"
+
+#include <algorithm>
+
+#include "engine/gpu/check.h"
+#include "engine/gpu/descriptors.h"
+#include "reflection/api/api_pipelines.h"
+#include "shared/host_api.h"
+#include "shared/render_types.h"
+#include "shared/shading.h"
+#include "shared/solver_types.h"
+
+namespace spec::reflection::api {
+namespace {
+
+// Grows `buffer` to hold `bytes` (with headroom, so a scene that grows slowly
+// does not reallocate every frame). Empty arrays still get 16 bytes: Vulkan has
+// no empty buffers, and a descriptor needs one.
+void ensureBuffer(const gpu::Context& ctx, gpu::Buffer& buffer, VkDeviceSize bytes,
+                  VkBufferUsageFlags usage, gpu::MemoryDomain domain) {
+  bytes = std::max<VkDeviceSize>(bytes, 16);
+  if (buffer.buffer && buffer.size >= bytes) return;
+  if (buffer.buffer) gpu::destroyBuffer(ctx.device, buffer);
+  buffer = gpu::createBuffer(ctx, bytes + bytes / 2, usage, domain);
+}
+
+void destroyImages(VkDevice device, FrameSlot& slot) {
+  if (slot.reflection.image) gpu::destroyImage(device, slot.reflection);
+  if (slot.depthStencil.image) gpu::destroyImage(device, slot.depthStencil);
+  if (slot.backDepth.image) gpu::destroyImage(device, slot.backDepth);
+}
+
+void destroyReflector(VkDevice device, SlotReflector& r) {
+  gpu::Buffer* buffers[] = {&r.local, &r.results, &r.commands, &r.compacted};
+  for (gpu::Buffer* b : buffers)
+    if (b->buffer) gpu::destroyBuffer(device, *b);
+}
+
+}  // namespace
+
+void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNeeds& needs) {
+  const gpu::Context& ctx = c.gpu;
+  const VkDevice device = ctx.device;
+  if (slot.extent.width != needs.extent.width || slot.extent.height != needs.extent.height) {
+    destroyImages(device, slot);
+    slot.reflection = gpu::createImage2D(ctx, needs.extent, kReflectionFormat,
+                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                             VK_IMAGE_USAGE_SAMPLED_BIT);
+    slot.depthStencil = gpu::createDepthStencilImage(ctx, needs.extent, 0, c.depthStencilFormat);
+    slot.backDepth = gpu::createDepthStencilImage(ctx, needs.extent, VK_IMAGE_USAGE_SAMPLED_BIT,
+                                                  kBackDepthFormat);
+    slot.extent = needs.extent;
+  }
+  constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  constexpr gpu::MemoryDomain kUpload = gpu::MemoryDomain::Upload;
+  constexpr gpu::MemoryDomain kDevice = gpu::MemoryDomain::DeviceLocal;
+  ensureBuffer(ctx, slot.instances, VkDeviceSize(needs.drawn) * sizeof(gpu_shared::HostInstance),
+               kStorage, kUpload);
+  ensureBuffer(ctx, slot.lights, VkDeviceSize(needs.lights) * sizeof(gpu_shared::LightData),
+               kStorage, kUpload);
+  ensureBuffer(ctx, slot.lightShadows,
+               VkDeviceSize(needs.lights) * sizeof(gpu_shared::LightShadow), kStorage, kUpload);
+  ensureBuffer(ctx, slot.shadowMatrices, VkDeviceSize(needs.shadowLayers) * sizeof(glm::mat4),
+               kStorage, kUpload);
+  ensureBuffer(ctx, slot.initialCommands,
+               VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand), 0, kUpload);
+  if (slot.reflectors.size() < needs.reflectors) slot.reflectors.resize(needs.reflectors);
+  for (uint32_t i = 0; i < needs.reflectors; ++i) {
+    SlotReflector& r = slot.reflectors[i];
+    ensureBuffer(ctx, r.local, VkDeviceSize(needs.worldVertices) * sizeof(glm::vec4), kStorage,
+                 kDevice);
+    ensureBuffer(ctx, r.results,
+                 VkDeviceSize(needs.worldVertices) * sizeof(gpu_shared::SolverResult), kStorage,
+                 kDevice);
+    ensureBuffer(ctx, r.commands,
+                 VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand),
+                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice);
+    ensureBuffer(ctx, r.compacted, VkDeviceSize(needs.indices) * sizeof(uint32_t),
+                 kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice);
+  }
+
+  // Per reflector: a compute set, a draw set and a solver set; plus the mesh
+  // and texture sets. Sized with headroom, recreated when outgrown.
+  const uint32_t reflectors = std::max(needs.reflectors, 1u);
+  if (!slot.pool || slot.poolReflectors < reflectors || slot.poolMeshes < needs.meshSets ||
+      slot.poolTextures < needs.textureSets) {
+    if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, nullptr);
+    slot.poolReflectors = std::max(slot.poolReflectors, reflectors * 2);
+    slot.poolMeshes = std::max(slot.poolMeshes, needs.meshSets * 2 + 4);
+    slot.poolTextures = std::max(slot.poolTextures, needs.textureSets * 2 + 4);
+    const uint32_t sets = 3 * slot.poolReflectors + slot.poolMeshes + slot.poolTextures;
+    const VkDescriptorPoolSize sizes[] = {
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+         (5 + 5 + 2) * slot.poolReflectors + 4 * slot.poolMeshes},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (4 + 1) * slot.poolReflectors + slot.poolTextures}};
+    slot.pool = gpu::createDescriptorPool(device, sets, sizes);
+  } else {
+    VK_CHECK(vkResetDescriptorPool(device, slot.pool, 0));
+  }
+}
+
+void destroyFrameSlot(VkDevice device, FrameSlot& slot) {
+  destroyImages(device, slot);
+  gpu::Buffer* buffers[] = {&slot.instances, &slot.lights, &slot.lightShadows,
+                            &slot.shadowMatrices, &slot.initialCommands};
+  for (gpu::Buffer* b : buffers)
+    if (b->buffer) gpu::destroyBuffer(device, *b);
+  for (SlotReflector& r : slot.reflectors) destroyReflector(device, r);
+  if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, nullptr);
+  slot = FrameSlot{};
+}
+
+}  // namespace spec::reflection::api

@@ -1,0 +1,257 @@
+#include "samples/host/render_host.h"
+
+#include <cstring>
+#include <mutex>
+#include <string>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "engine/base/error.h"
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/commands.h"
+#include "engine/gpu/context.h"
+#include "engine/scene/camera.h"
+#include "reflection/shape/ellipsoid_transform.h"
+#include "reflection/shape/reflector_surface.h"
+
+namespace spec::host {
+namespace {
+
+// The module's log lines, kept for the exception that reports a failed call
+// (a host's own logger would go here).
+struct LogCapture {
+  std::mutex mutex;
+  std::string last;
+};
+LogCapture& logCapture() {
+  static LogCapture capture;
+  return capture;
+}
+void captureLog(SpecularLogLevel, const char* message, void*) {
+  std::lock_guard lock(logCapture().mutex);
+  logCapture().last = message;
+}
+
+void check(SpecularResult result, const char* call) {
+  if (result == SPECULAR_SUCCESS) return;
+  std::string line;
+  {
+    std::lock_guard lock(logCapture().mutex);
+    line = logCapture().last;
+  }
+  fail(call, std::string(specularResultName(result)) + (line.empty() ? "" : " (" + line + ")"));
+}
+
+SpecularMaterial material(const render::GpuScene& gpuScene, uint32_t index) {
+  SpecularMaterial out{};
+  for (int c = 0; c < 3; ++c) {
+    out.baseColor[c] = gpuScene.materialData.at(index).baseColorFactor[c];
+    out.emissive[c] = gpuScene.materialData[index].emissive[c];
+  }
+  out.baseColor[3] = 1.0f;
+  out.metallic = gpuScene.materialData[index].metallic;
+  out.roughness = gpuScene.materialData[index].roughness;
+  out.baseColorView = render::baseColorView(gpuScene, index);
+  out.baseColorSampler = gpuScene.textureSampler;
+  return out;
+}
+
+SpecularMesh registerMesh(SpecularContext context, const render::GpuScene& gpuScene,
+                          const render::MeshRange& range) {
+  SpecularMeshDesc desc{SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(SpecularMeshDesc)};
+  desc.firstVertex = range.firstVertex;
+  desc.vertexCount = range.vertexCount;
+  desc.positions = {gpuScene.positions.buffer, 0, sizeof(glm::vec4), VK_FORMAT_R32G32B32A32_SFLOAT};
+  desc.normals = {gpuScene.attributes.buffer, offsetof(gpu_shared::VertexAttributes, normal),
+                  sizeof(gpu_shared::VertexAttributes), VK_FORMAT_R32G32B32A32_SFLOAT};
+  desc.uvs = {gpuScene.attributes.buffer, offsetof(gpu_shared::VertexAttributes, uv),
+              sizeof(gpu_shared::VertexAttributes), VK_FORMAT_R32G32_SFLOAT};
+  desc.indexBuffer = gpuScene.indices.buffer;
+  desc.indexOffset = VkDeviceSize(range.firstIndex) * sizeof(uint32_t);
+  desc.indexType = VK_INDEX_TYPE_UINT32;
+  desc.indexCount = range.indexCount;
+  desc.closed = range.closed ? VK_TRUE : VK_FALSE;
+  SpecularMesh mesh = nullptr;
+  check(specularCreateMesh(context, &desc, &mesh), "specularCreateMesh");
+  return mesh;
+}
+
+// The reflector's shape in its instance's own space.
+SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
+                                   SpecularContext context, const scene::Scene& scene,
+                                   const reflection::ReflectorSurface& surface,
+                                   SpecularMesh mesh, uint32_t cubeFaceSize) {
+  const glm::mat4& toWorld = scene.instances[surface.instance].transform;
+  const glm::mat4 toObject = glm::inverse(toWorld);
+  SpecularReflectorShapeDesc desc{SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC,
+                                  sizeof(SpecularReflectorShapeDesc)};
+  const glm::vec3 origin = glm::vec3(toObject * glm::vec4(surface.center, 1.0f));
+  std::memcpy(desc.origin, glm::value_ptr(origin), sizeof(desc.origin));
+  SpecularReflectorShape shape = nullptr;
+  if (surface.shape != scene::ReflectorShape::Mesh) {
+    const reflection::Ellipsoid own = reflection::transformEllipsoid(surface.ellipsoid, toObject);
+    desc.kind = SPECULAR_REFLECTOR_ELLIPSOID;
+    std::memcpy(desc.center, glm::value_ptr(own.center), sizeof(desc.center));
+    std::memcpy(desc.radii, glm::value_ptr(own.radii), sizeof(desc.radii));
+    std::memcpy(desc.axes, glm::value_ptr(own.axes), sizeof(desc.axes));
+    check(specularCreateReflectorShape(context, &desc, &shape), "specularCreateReflectorShape");
+    return shape;
+  }
+  const scene::Mesh& m = scene.meshes[scene.instances[surface.instance].mesh];
+  std::vector<float> positions, normals;
+  for (const scene::Vertex& v : m.vertices) {
+    positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
+    normals.insert(normals.end(), {v.normal.x, v.normal.y, v.normal.z});
+  }
+  desc.kind = SPECULAR_REFLECTOR_MESH;
+  desc.mesh = mesh;
+  desc.cubeFaceSize = cubeFaceSize;
+  desc.cpuPositions = positions.data();
+  desc.cpuNormals = normals.data();
+  desc.cpuIndices = m.indices.data();
+  SpecularResult result = SPECULAR_SUCCESS;
+  gpu::submitAndWait(ctx, pool, [&](VkCommandBuffer cmd) {
+    desc.uploadCommandBuffer = cmd;
+    result = specularCreateReflectorShape(context, &desc, &shape);
+  });
+  check(result, "specularCreateReflectorShape");
+  return shape;
+}
+
+}  // namespace
+
+void storeMatrix(const glm::mat4& m, float out[16]) {
+  std::memcpy(out, glm::value_ptr(m), 16 * sizeof(float));
+}
+
+RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
+                            const render::Renderer& renderer, const scene::Scene& scene,
+                            const RenderHostOptions& options) {
+  const render::GpuScene& gpuScene = *renderer.scene;
+  RenderHost host;
+  SpecularContextDesc desc{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc)};
+  desc.headerVersion = SPECULAR_HEADER_VERSION;
+  desc.instance = ctx.instance;
+  desc.physicalDevice = ctx.physicalDevice;
+  desc.device = ctx.device;
+  desc.queueFamilyIndex = ctx.queueFamily;
+  desc.getInstanceProcAddr = vkGetInstanceProcAddr;
+  desc.getDeviceProcAddr = vkGetDeviceProcAddr;
+  desc.framesInFlight = options.framesInFlight;
+  desc.colorFormat = options.colorFormat;
+  desc.maskSource = options.maskSource;
+  host.maskSource = options.maskSource;
+  desc.solver = options.solver;
+  desc.maxIterations = options.maxIterations;
+  desc.tolerancePixels = options.tolerancePixels;
+  desc.log = captureLog;
+  check(specularCreateContext(&desc, &host.context), "specularCreateContext");
+  try {
+    for (const render::MeshRange& range : gpuScene.meshes)
+      host.meshes.push_back(range.indexCount > 0 ? registerMesh(host.context, gpuScene, range) : nullptr);
+    for (uint32_t i = 0; i < scene.instances.size(); ++i) {
+      SpecularInstance instance{};
+      instance.mesh = host.meshes[scene.instances[i].mesh];
+      if (!instance.mesh)
+        fail("render host", "scene instance " + std::to_string(i) + " has a mesh without triangles");
+      storeMatrix(scene.instances[i].transform, instance.objectToWorld);
+      instance.material = material(gpuScene, scene.instances[i].material);
+      host.instances.push_back(instance);
+    }
+    for (const reflection::ReflectorSurface& surface : reflection::findReflectors(scene)) {
+      const uint32_t i = surface.instance;
+      SpecularMesh mesh = host.meshes[scene.instances[i].mesh];
+      if (!mesh) fail("reflector instance " + std::to_string(i), "has no triangles");
+      host.shapes.push_back(createShape(ctx, pool, host.context, scene, surface, mesh,
+                                        options.meshCubeFaceSize));
+      SpecularReflector reflector{};
+      reflector.shape = host.shapes.back();
+      reflector.mesh = mesh;
+      storeMatrix(scene.instances[i].transform, reflector.objectToWorld);
+      reflector.material = host.instances[i].material;
+      reflector.instance = i;
+      reflector.maskId = i + 1;  // the renderer's instance ids
+      host.reflectors.push_back(reflector);
+    }
+    static_assert(sizeof(SpecularLight) == sizeof(gpu_shared::LightData));
+    host.lights.resize(gpuScene.lightData.size());
+    std::memcpy(host.lights.data(), gpuScene.lightData.data(), host.lights.size() * sizeof(SpecularLight));
+    const render::ShadowPlan& plan = renderer.shadowPass.plan;
+    host.lightShadows.resize(plan.lights.size());
+    std::memcpy(host.lightShadows.data(), plan.lights.data(),
+                host.lightShadows.size() * sizeof(SpecularLightShadow));
+    for (const glm::mat4& layer : plan.layers) {
+      const float* m = glm::value_ptr(layer);
+      host.layerMatrices.insert(host.layerMatrices.end(), m, m + 16);
+    }
+  } catch (...) {
+    destroyRenderHost(host);
+    throw;
+  }
+  return host;
+}
+
+void destroyRenderHost(RenderHost& host) {
+  // specularDestroyContext releases the meshes and shapes with it.
+  specularDestroyContext(host.context);
+  host = RenderHost{};
+}
+
+SpecularFrameDesc renderHostFrame(const RenderHost& host, const render::Renderer& renderer,
+                                  const scene::Camera& camera, VkExtent2D extent,
+                                  uint32_t frameSlot) {
+  const float aspect = float(extent.width) / float(extent.height);
+  SpecularFrameDesc frame{SPECULAR_STRUCT_TYPE_FRAME_DESC, sizeof(SpecularFrameDesc)};
+  frame.frameSlot = frameSlot;
+  storeMatrix(scene::viewMatrix(camera), frame.view);
+  storeMatrix(scene::projectionMatrix(camera, aspect), frame.projection);
+  frame.extent = extent;
+  frame.instances = host.instances.data();
+  frame.instanceCount = uint32_t(host.instances.size());
+  frame.reflectors = host.reflectors.data();
+  frame.reflectorCount = uint32_t(host.reflectors.size());
+  frame.lights = host.lights.data();
+  frame.lightCount = uint32_t(host.lights.size());
+  if (!host.layerMatrices.empty()) {
+    frame.shadows.depthArrayView = renderer.shadowPass.depth.view;
+    frame.shadows.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    frame.shadows.layerCount = uint32_t(host.layerMatrices.size() / 16);
+    frame.shadows.layerMatrices = host.layerMatrices.data();
+    frame.shadows.lightShadows = host.lightShadows.data();
+  }
+  return frame;
+}
+
+void recordRenderHost(VkCommandBuffer cmd, RenderHost& host, const render::Renderer& renderer,
+                      const scene::Camera& camera, const render::FrameTargets& targets,
+                      uint32_t frameSlot, VkQueryPool timestamps, uint32_t firstTimestamp) {
+  SpecularFrameDesc frame = renderHostFrame(host, renderer, camera, targets.extent, frameSlot);
+  frame.colorImage = targets.color.image;
+  frame.colorView = targets.color.view;
+  frame.timestampPool = timestamps;
+  frame.firstTimestamp = firstTimestamp;
+  // The mask source becomes a texture, the colour target is handed over as
+  // the table in reflections.h says, and all come back to the uses
+  // frame_targets.h promises.
+  const bool ids = host.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
+  const gpu::Image& mask = ids ? targets.instanceId : targets.depthStencil;
+  const gpu::ImageUse maskUse = ids ? targets.instanceIdUse : targets.depthStencilUse;
+  const VkImageAspectFlags maskAspects =
+      ids ? VK_IMAGE_ASPECT_COLOR_BIT : VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+  const gpu::ImageUse sampled{ids ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                  : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                              VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+  frame.maskView = ids ? targets.instanceId.view : targets.depthStencil.depthView;
+  frame.maskLayout = sampled.layout;
+  const gpu::ImageUse colorUse = targets.colorUse;
+  gpu::transitionImage(cmd, mask.image, maskAspects, maskUse, sampled);
+  gpu::transitionImage(cmd, targets.color.image, VK_IMAGE_ASPECT_COLOR_BIT, colorUse,
+                       gpu::image_use::ColorAttachment);
+  check(specularRecordFrame(host.context, cmd, &frame, &host.lastStats), "specularRecordFrame");
+  gpu::transitionImage(cmd, mask.image, maskAspects, sampled, maskUse);
+  gpu::transitionImage(cmd, targets.color.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                       gpu::image_use::ColorAttachment, colorUse);
+}
+
+}  // namespace spec::host

@@ -1,0 +1,13 @@
+# The public host API (include/specular/reflections.h) through engine/render
+# as its host (samples/host): requirements, misuse, pictures against the
+# module's built-in path and the Embree reference, frames in flight, formats.
+specular_add_test(specular_api_tests
+  SOURCES
+    api_frame_test.cpp
+    api_requirements_test.cpp
+    api_test_host.cpp
+    ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
+  LIBS specular_render_host specular_reflection_passes specular_reference specular_image
+       specular_test_support
+)
+target_include_directories(specular_api_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,273 @@
+// The public API recorded into engine/render's frames (samples/host): the
+// same picture as the module's built-in path, moving objects and reflectors
+// against the Embree reference of each frame, two frames in flight, and a
+// colour target in another format with the mask from the host's depth.
+#include <cstdio>
+#include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/commands.h"
+#include "engine/image/compare.h"
+#include "engine/render/frame_readback.h"
+#include "reflection/passes/reflection_frame.h"
+#include "reflection/reference/reference_renderer.h"
+#include "tests/api/api_test_host.h"
+#include "tests/passes/passes_scenes.h"
+#include "tests/support/gpu_test.h"
+
+namespace spec::api_test {
+namespace {
+
+constexpr uint32_t kSize = 128;
+constexpr uint32_t kMirror = 1;   // contactScene's instances: floor, mirror, touching sphere, box
+constexpr uint32_t kSphere = 2;
+
+class ApiFrameTest : public spec::testing::GpuTest {};
+
+image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance) {
+  image::Mask mask{kSize, kSize, std::vector<uint8_t>(ids.size(), 0)};
+  for (size_t i = 0; i < ids.size(); ++i) mask.values[i] = ids[i] == instance + 1;
+  return mask;
+}
+
+image::Mask both(const image::Mask& a, const image::Mask& b) {
+  image::Mask m = a;
+  for (size_t i = 0; i < m.values.size(); ++i) m.values[i] = a.values[i] && b.values[i];
+  return m;
+}
+
+image::CompareResult compareOn(const image::ImageRGBA& a, const image::ImageRGBA& b,
+                               const image::Mask& mask) {
+  image::CompareOptions options;
+  options.mask = &mask;
+  return image::compareImages(a, b, options);
+}
+
+reference::ReferenceResult referenceOf(const scene::Scene& scene, const scene::Camera& camera) {
+  reference::ReferenceOptions options;
+  options.width = options.height = kSize;
+  options.threads = 2;
+  options.progress = false;
+  options.instanceIds = true;
+  return reference::renderReference(scene, camera, options);
+}
+
+glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+
+TEST_F(ApiFrameTest, MatchesTheBuiltInExactPath) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  reflection::ReflectionRenderOptions options;
+  options.width = options.height = kSize;
+  options.reflectors = t.reflectors;
+  const reflection::ReflectionFrame builtIn =
+      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
+  options.method = reflection::ReflectionMethod::None;
+  const reflection::ReflectionFrame none =
+      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
+
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
+  const Frame frame = renderFrame(ctx(), commandPool(), host, t.camera);
+  destroyTestHost(device(), host);
+
+  const image::Mask mirror = idMask(frame.instanceIds, kMirror);
+  const image::CompareResult same = compareOn(frame.image, builtIn.image, mirror);
+  const image::CompareResult unreflected = compareOn(frame.image, none.image, mirror);
+  std::printf("api vs built-in: mean %.5f, over threshold %.4f of %llu; vs none: mean %.4f\n",
+              same.meanAbsError, same.shareOverThreshold,
+              static_cast<unsigned long long>(same.pixelCount), unreflected.meanAbsError);
+  EXPECT_GT(same.pixelCount, 1000u);
+  // The two differ only in how the reflected depth is normalised (|PV| over
+  // the scene diagonal against |PV| / (|PV| + reflector radius)), which can
+  // flip a near tie between two reflected surfaces.
+  EXPECT_LT(same.meanAbsError, 0.002);
+  EXPECT_LT(same.shareOverThreshold, 0.01);
+  // And the reflection is really there: without it the mirror is far darker.
+  EXPECT_GT(unreflected.meanAbsError, 0.05);
+}
+
+// Frame 0 as built; frame 1: the touching sphere moved away and up; frame 2:
+// the mirror moved too. Each frame is compared with the reference of that
+// frame's scene on the pixels where both see the mirror, and must beat the
+// first frame's picture (what a module that ignored motion would show).
+TEST_F(ApiFrameTest, MovingObjectAndReflectorMatchTheReferenceOfEachFrame) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
+  const glm::mat4 sphere0 = host.scene.instances[kSphere].transform;
+  const glm::mat4 mirror0 = host.scene.instances[kMirror].transform;
+  Frame first;
+  for (int f = 0; f < 3; ++f) {
+    if (f == 1) moveInstance(ctx(), commandPool(), host, kSphere, at({-0.35f, 0.45f, 0.25f}) * sphere0);
+    if (f == 2) moveInstance(ctx(), commandPool(), host, kMirror, at({0.3f, 0.0f, -0.2f}) * mirror0);
+    const Frame frame = renderFrame(ctx(), commandPool(), host, t.camera);
+    const reference::ReferenceResult expected = referenceOf(host.scene, t.camera);
+    const image::Mask mask =
+        both(idMask(frame.instanceIds, kMirror), idMask(expected.instanceIds, kMirror));
+    const image::CompareResult error = compareOn(frame.image, expected.image, mask);
+    std::printf("frame %d: mean error %.4f over %llu mirror pixels\n", f, error.meanAbsError,
+                static_cast<unsigned long long>(error.pixelCount));
+    EXPECT_GT(error.pixelCount, 1000u) << "frame " << f;
+    // Measured on lavapipe at 128x128: 0.0015-0.0033 per frame (rasterized
+    // shadows and the tessellation's chords against exact rays).
+    EXPECT_LT(error.meanAbsError, 0.008) << "frame " << f;
+    if (f == 0) {
+      first = frame;
+      continue;
+    }
+    const image::Mask stale = both(mask, idMask(first.instanceIds, kMirror));
+    const image::CompareResult staleError = compareOn(first.image, expected.image, stale);
+    const image::CompareResult movedError = compareOn(frame.image, expected.image, stale);
+    std::printf("frame %d: first frame's picture %.4f, this frame's %.4f\n", f,
+                staleError.meanAbsError, movedError.meanAbsError);
+    EXPECT_LT(movedError.meanAbsError, 0.5 * staleError.meanAbsError) << "frame " << f;
+  }
+  destroyTestHost(device(), host);
+}
+
+// Two frames recorded into two slots and submitted back to back before either
+// is waited for: each must show its own instance list, exactly as the same
+// frame rendered alone.
+TEST_F(ApiFrameTest, TwoFramesInFlightKeepTheirOwnState) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  host::RenderHostOptions options;
+  options.framesInFlight = 2;
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  render::Renderer second = render::createRenderer(ctx(), commandPool(), *host.gpuScene, kSize, kSize,
+                                                   host.renderer->options);
+  const glm::mat4 sphere0 = host.scene.instances[kSphere].transform;
+  const glm::mat4 moved = at({-0.35f, 0.45f, 0.25f}) * sphere0;
+
+  // Each state alone (slot 0, waited for).
+  const Frame aloneA = renderFrame(ctx(), commandPool(), host, t.camera, 0);
+  host::storeMatrix(moved, host.host.instances[kSphere].objectToWorld);
+  const Frame aloneB = renderFrame(ctx(), commandPool(), host, t.camera, 0);
+  host::storeMatrix(sphere0, host.host.instances[kSphere].objectToWorld);
+
+  // Both in flight: A in slot 0 on the first renderer, B in slot 1 on the second.
+  render::Renderer* renderers[] = {host.renderer.get(), &second};
+  render::FrameReadback readbacks[] = {render::createFrameReadback(ctx(), {kSize, kSize}),
+                                       render::createFrameReadback(ctx(), {kSize, kSize})};
+  VkCommandBuffer commands[2];
+  VkFence fences[2];
+  for (uint32_t slot = 0; slot < 2; ++slot) {
+    if (slot == 1) host::storeMatrix(moved, host.host.instances[kSphere].objectToWorld);
+    commands[slot] = gpu::allocateCommandBuffer(device(), commandPool());
+    fences[slot] = gpu::createFence(device());
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    ASSERT_EQ(vkBeginCommandBuffer(commands[slot], &begin), VK_SUCCESS);
+    render::Renderer& renderer = *renderers[slot];
+    const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+      host::recordRenderHost(cmd, host.host, renderer, t.camera, targets, slot);
+    };
+    render::recordFrame(commands[slot], renderer, t.camera, {&hook, 1});
+    render::recordReadback(commands[slot], renderer.targets, readbacks[slot]);
+    ASSERT_EQ(vkEndCommandBuffer(commands[slot]), VK_SUCCESS);
+  }
+  for (uint32_t slot = 0; slot < 2; ++slot) gpu::submit(ctx().queue, commands[slot], fences[slot]);
+  for (uint32_t slot = 0; slot < 2; ++slot) gpu::waitForFence(device(), fences[slot]);
+  const image::ImageRGBA inFlightA = render::readColor(device(), readbacks[0], {kSize, kSize});
+  const image::ImageRGBA inFlightB = render::readColor(device(), readbacks[1], {kSize, kSize});
+
+  for (uint32_t slot = 0; slot < 2; ++slot) {
+    vkDestroyFence(device(), fences[slot], nullptr);
+    vkFreeCommandBuffers(device(), commandPool(), 1, &commands[slot]);
+    render::destroyFrameReadback(device(), readbacks[slot]);
+  }
+  render::destroyRenderer(device(), second);
+  destroyTestHost(device(), host);
+
+  const image::Mask mirror = idMask(aloneA.instanceIds, kMirror);
+  EXPECT_EQ(compareOn(inFlightA, aloneA.image, mirror).maxError, 0.0);
+  EXPECT_EQ(compareOn(inFlightB, aloneB.image, mirror).maxError, 0.0);
+  // The two states differ where it matters, so the equalities above mean something.
+  EXPECT_GT(compareOn(aloneA.image, aloneB.image, mirror).pixelsOverThreshold, 50u);
+}
+
+// The colour target in RGBA16F (a blit of the renderer's), the mask from the
+// renderer's depth buffer: the same reflection as RGBA32F with instance ids,
+// within half precision and the depth mask's contact band.
+TEST_F(ApiFrameTest, HalfFloatTargetAndDepthMask) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  TestHost idHost = createTestHost(ctx(), commandPool(), t.scene, kSize);
+  const Frame withIds = renderFrame(ctx(), commandPool(), idHost, t.camera);
+  destroyTestHost(device(), idHost);
+
+  host::RenderHostOptions options;
+  options.colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+  options.maskSource = SPECULAR_MASK_SOURCE_DEPTH;
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  gpu::Image half = gpu::createImage2D(ctx(), {kSize, kSize}, VK_FORMAT_R16G16B16A16_SFLOAT,
+                                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
+  SpecularResult result = SPECULAR_ERROR_INTERNAL;
+  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+    const VkImageBlit region{{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             {{0, 0, 0}, {int(kSize), int(kSize), 1}},
+                             {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
+                             {{0, 0, 0}, {int(kSize), int(kSize), 1}}};
+    const VkImageAspectFlags color = VK_IMAGE_ASPECT_COLOR_BIT;
+    const VkImageAspectFlags depth = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    const gpu::ImageUse blitSource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                   VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
+    const gpu::ImageUse blitDestination{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                        VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    const gpu::ImageUse depthRead{VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+    // The host's picture into its half-float target.
+    gpu::transitionImage(cmd, targets.color.image, color, targets.colorUse,
+                         blitSource);
+    gpu::transitionImage(cmd, half.image, color, gpu::image_use::Undefined,
+                         blitDestination);
+    vkCmdBlitImage(cmd, targets.color.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, half.image,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+    gpu::transitionImage(cmd, half.image, color, blitDestination,
+                         gpu::image_use::ColorAttachment);
+    gpu::transitionImage(cmd, targets.depthStencil.image, depth, targets.depthStencilUse, depthRead);
+    // The module on it, masked by the host's depth.
+    SpecularFrameDesc frame =
+        host::renderHostFrame(host.host, *host.renderer, t.camera, targets.extent, 0);
+    frame.colorImage = half.image;
+    frame.colorView = half.view;
+    frame.maskView = targets.depthStencil.depthView;
+    frame.maskLayout = depthRead.layout;
+    result = specularRecordFrame(host.host.context, cmd, &frame, nullptr);
+    // Back into the renderer's float target for its readback, uses restored.
+    gpu::transitionImage(cmd, targets.depthStencil.image, depth, depthRead, targets.depthStencilUse);
+    gpu::transitionImage(cmd, half.image, color, gpu::image_use::ColorAttachment,
+                         blitSource);
+    gpu::transitionImage(cmd, targets.color.image, color, blitSource,
+                         blitDestination);
+    vkCmdBlitImage(cmd, half.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, targets.color.image,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region, VK_FILTER_NEAREST);
+    gpu::transitionImage(cmd, targets.color.image, color, blitDestination,
+                         targets.colorUse);
+  };
+  const render::RenderedFrame rendered =
+      render::renderToImage(ctx(), commandPool(), *host.renderer, t.camera, {&hook, 1});
+  gpu::destroyImage(device(), half);
+  destroyTestHost(device(), host);
+  ASSERT_EQ(result, SPECULAR_SUCCESS);
+
+  const image::Mask mirror = idMask(withIds.instanceIds, kMirror);
+  const image::CompareResult error = compareOn(rendered.image, withIds.image, mirror);
+  image::CompareResult unreflected;
+  {
+    reflection::ReflectionRenderOptions none;
+    none.width = none.height = kSize;
+    none.method = reflection::ReflectionMethod::None;
+    const reflection::ReflectionFrame plain =
+        reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, none);
+    unreflected = compareOn(rendered.image, plain.image, mirror);
+  }
+  std::printf("RGBA16F + depth mask vs RGBA32F + ids: mean %.5f, over threshold %.4f; vs none %.4f\n",
+              error.meanAbsError, error.shareOverThreshold, unreflected.meanAbsError);
+  EXPECT_LT(error.meanAbsError, 0.002);
+  EXPECT_LT(error.shareOverThreshold, 0.01);
+  EXPECT_GT(unreflected.meanAbsError, 0.05);
+}
+
+}  // namespace
+}  // namespace spec::api_test

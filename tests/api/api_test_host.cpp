@@ -1,0 +1,60 @@
+#include "tests/api/api_test_host.h"
+
+#include <algorithm>
+
+#include "engine/gpu/buffer.h"
+
+namespace spec::api_test {
+
+TestHost createTestHost(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
+                        uint32_t size, const host::RenderHostOptions& options) {
+  TestHost t;
+  t.scene = scene;
+  t.gpuScene = std::make_unique<render::GpuScene>(render::uploadScene(ctx, pool, t.scene));
+  render::RendererOptions rendererOptions;
+  rendererOptions.redrawShadowsEveryFrame = true;
+  t.renderer = std::make_unique<render::Renderer>(
+      render::createRenderer(ctx, pool, *t.gpuScene, size, size, rendererOptions));
+  t.host = host::createRenderHost(ctx, pool, *t.renderer, t.scene, options);
+  return t;
+}
+
+void destroyTestHost(VkDevice device, TestHost& t) {
+  host::destroyRenderHost(t.host);
+  if (t.renderer) render::destroyRenderer(device, *t.renderer);
+  if (t.gpuScene) render::destroyGpuScene(device, *t.gpuScene);
+  t = TestHost{};
+}
+
+void moveInstance(const gpu::Context& ctx, VkCommandPool pool, TestHost& t, uint32_t instance,
+                  const glm::mat4& objectToWorld) {
+  t.scene.instances.at(instance).transform = objectToWorld;
+  gpu_shared::InstanceData& data = t.gpuScene->instanceData.at(instance);
+  data.objectToWorld = objectToWorld;
+  data.normalToWorld = glm::mat4(glm::transpose(glm::inverse(glm::mat3(objectToWorld))));
+  gpu::uploadToBuffer(ctx, pool, t.gpuScene->instances, &data, sizeof(data),
+                      VkDeviceSize(instance) * sizeof(data));
+  // World bounds of the moved instance, for the shadow pass's culling.
+  const scene::Mesh& mesh = t.scene.meshes[t.scene.instances[instance].mesh];
+  render::WorldBounds bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+  for (const scene::Vertex& v : mesh.vertices) {
+    const glm::vec3 p = glm::vec3(objectToWorld * glm::vec4(v.position, 1.0f));
+    bounds.lo = glm::min(bounds.lo, p);
+    bounds.hi = glm::max(bounds.hi, p);
+  }
+  t.gpuScene->instanceBounds.at(instance) = bounds;
+  host::storeMatrix(objectToWorld, t.host.instances.at(instance).objectToWorld);
+  for (SpecularReflector& reflector : t.host.reflectors)
+    if (reflector.instance == instance) host::storeMatrix(objectToWorld, reflector.objectToWorld);
+}
+
+Frame renderFrame(const gpu::Context& ctx, VkCommandPool pool, TestHost& t,
+                  const scene::Camera& camera, uint32_t frameSlot) {
+  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+    host::recordRenderHost(cmd, t.host, *t.renderer, camera, targets, frameSlot);
+  };
+  render::RenderedFrame rendered = render::renderToImage(ctx, pool, *t.renderer, camera, {&hook, 1});
+  return {std::move(rendered.image), std::move(rendered.instanceIds)};
+}
+
+}  // namespace spec::api_test

@@ -1,0 +1,45 @@
+#pragma once
+// The test side of the host API: a scene on engine/render (a host with its own
+// GpuScene, renderer and shadow maps) with the module recorded into its frames
+// through samples/host/render_host.h, and objects moved between frames the way
+// a host engine moves them (its instance buffer and the module's instance
+// list, no re-upload of geometry).
+#include <memory>
+
+#include "engine/gpu/context.h"
+#include "engine/image/image.h"
+#include "engine/render/gpu_scene.h"
+#include "engine/render/renderer.h"
+#include "engine/scene/scene.h"
+#include "samples/host/render_host.h"
+
+namespace spec::api_test {
+
+struct TestHost {
+  scene::Scene scene;  // kept in step with every move (for the reference)
+  std::unique_ptr<render::GpuScene> gpuScene;
+  std::unique_ptr<render::Renderer> renderer;
+  host::RenderHost host;
+};
+
+// Shadows are redrawn every frame, since objects move.
+TestHost createTestHost(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
+                        uint32_t size, const host::RenderHostOptions& options = {});
+void destroyTestHost(VkDevice device, TestHost& host);
+
+// Moves scene instance `instance` to `objectToWorld` in the renderer's
+// GpuScene, the module's instance list (and reflector list, when it is a
+// reflector) and `host.scene`.
+void moveInstance(const gpu::Context& ctx, VkCommandPool pool, TestHost& host, uint32_t instance,
+                  const glm::mat4& objectToWorld);
+
+struct Frame {
+  image::ImageRGBA image;
+  std::vector<uint32_t> instanceIds;
+};
+
+// One frame (shadow, forward, the module in slot `frameSlot`), read back.
+Frame renderFrame(const gpu::Context& ctx, VkCommandPool pool, TestHost& host,
+                  const scene::Camera& camera, uint32_t frameSlot = 0);
+
+}  // namespace spec::api_test
