@@ -241,7 +241,7 @@ typedef struct SpecularRequirements {
    * their format features are checked too. */
   VkFormat colorFormat;     /* needs COLOR_ATTACHMENT_BLEND */
   VkFormat maskDepthFormat; /* mask source DEPTH: needs SAMPLED_IMAGE */
-  VkFormat shadowMapFormat; /* needs SAMPLED_IMAGE and SAMPLED_IMAGE_FILTER_LINEAR */
+  VkFormat shadowMapFormat; /* needs SAMPLED_IMAGE and SAMPLED_IMAGE_DEPTH_COMPARISON */
 } SpecularRequirements;
 
 /* Fills `requirements` (sType and structSize set by the caller, in-fields
