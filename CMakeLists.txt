@@ -74,6 +74,13 @@ enable_testing()
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(reflection)
+
+# The installable package: libspecular_reflections.so from reflection/api's
+# library, include/specular/ and SpecularReflectionsConfig.cmake
+# (cmake/SpecularPackage.cmake says why one shared library).
+include(cmake/SpecularPackage.cmake)
+specular_install_module(specular_reflections)
+
 if(SPECULAR_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()

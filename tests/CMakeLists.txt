@@ -34,4 +34,5 @@ add_subdirectory(samples)
 add_subdirectory(reference)
 add_subdirectory(passes)
 add_subdirectory(integration)
+add_subdirectory(package)  # the installed package, from outside
 add_subdirectory(api)

@@ -1,58 +1,103 @@
-// specular_integration_example: a host engine with its own Vulkan device
-// renders one frame with exact reflections recorded into its own command
-// buffer, writes it and prints what each pass cost.
+// specular_integration_example: the integration host draws the moving scene
+// (moving_scene.h) with exact reflections recorded into its own frames, two in
+// flight, and writes the frames it is asked to keep as PNGs.
 //
-//   specular_integration_example [--scene sphere|builtin] [--size WxH] [--validate]
-//                                [--out FILE.png|FILE.exr]
+//   specular_integration_example [--size WxH] [--frames N] [--frames-in-flight N]
+//       [--keep F,F,...] [--out-dir DIR] [--no-reflections] [--still] [--validate]
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
-#include "engine/base/error.h"
-#include "engine/image/png_io.h"
-#include "engine/scene/builtin_scene.h"
-#include "samples/integration/host_integration.h"
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+
+#include "samples/integration/host_engine.h"
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: specular_integration_example [--scene sphere|builtin] [--size WxH] [--validate]\n"
-    "                                    [--out FILE.png|FILE.exr]\n";
+    "usage: specular_integration_example [--size WxH] [--frames N] [--frames-in-flight N]\n"
+    "           [--keep F,F,...] [--out-dir DIR] [--no-reflections] [--still] [--validate]\n";
+
+uint32_t parseCount(const std::string& option, const std::string& text, uint32_t min,
+                    uint32_t max) {
+  char* end = nullptr;
+  const unsigned long value = std::strtoul(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || text[0] == '-' || value < min || value > max)
+    throw std::invalid_argument(option + ": '" + text + "' is not a whole number in " +
+                                std::to_string(min) + ".." + std::to_string(max));
+  return uint32_t(value);
+}
 
 struct Arguments {
-  std::string scene = "sphere";
-  std::string out = "integration.png";
   spec::integration::HostOptions host;
+  std::string outDir = ".";
 };
-
-void parseSize(const std::string& text, uint32_t& width, uint32_t& height) {
-  unsigned w = 0, h = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 || w > 8192 ||
-      h > 8192)
-    spec::fail("--size", "'" + text + "' is not WxH with 1 <= W, H <= 8192");
-  width = w;
-  height = h;
-}
 
 Arguments parseArguments(int argc, char** argv) {
   Arguments args;
+  args.host.keep = {0, 20, 40, 59};
   for (int i = 1; i < argc; ++i) {
     const std::string option = argv[i];
     const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) spec::fail(option, "needs a value");
+      if (i + 1 >= argc) throw std::invalid_argument(option + ": needs a value");
       return argv[++i];
     };
-    if (option == "--scene") args.scene = value();
-    else if (option == "--size") parseSize(value(), args.host.width, args.host.height);
-    else if (option == "--out") args.out = value();
-    else if (option == "--validate") args.host.validation = true;
-    else spec::fail(option, "unknown option");
+    if (option == "--size") {
+      const std::string text = value();
+      const size_t x = text.find('x');
+      if (x == std::string::npos) throw std::invalid_argument("--size: '" + text + "' is not WxH");
+      args.host.width = parseCount("--size", text.substr(0, x), 1, 8192);
+      args.host.height = parseCount("--size", text.substr(x + 1), 1, 8192);
+    } else if (option == "--frames") {
+      args.host.frames = parseCount(option, value(), 1, 100000);
+    } else if (option == "--frames-in-flight") {
+      args.host.framesInFlight = parseCount(option, value(), 1, 8);
+    } else if (option == "--keep") {
+      args.host.keep.clear();
+      const std::string list = value();
+      for (size_t start = 0; start <= list.size();) {
+        const size_t comma = std::min(list.find(',', start), list.size());
+        args.host.keep.push_back(parseCount(option, list.substr(start, comma - start), 0, 100000));
+        start = comma + 1;
+      }
+    } else if (option == "--out-dir") {
+      args.outDir = value();
+    } else if (option == "--no-reflections") {
+      args.host.reflections = false;
+    } else if (option == "--still") {
+      args.host.still = true;
+    } else if (option == "--validate") {
+      args.host.validation = true;
+    } else {
+      throw std::invalid_argument(option + ": unknown option");
+    }
   }
-  if (args.scene != "sphere" && args.scene != "builtin")
-    spec::fail("--scene", "'" + args.scene + "' is not one of sphere, builtin");
   return args;
+}
+
+// The host's display transform: clamp, then the sRGB curve, 8 bits.
+uint8_t toSrgb8(float linear) {
+  const float c = std::fmin(std::fmax(linear, 0.0f), 1.0f);
+  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return uint8_t(std::lround(s * 255.0f));
+}
+
+void writePng(const std::string& path, const spec::integration::KeptFrame& frame) {
+  std::vector<uint8_t> rgb;
+  rgb.reserve(frame.pixels.size() * 3);
+  for (const glm::vec4& p : frame.pixels)
+    for (int c = 0; c < 3; ++c) rgb.push_back(toSrgb8(p[c]));
+  const std::string partial = path + ".partial";  // never a half-written PNG under `path`
+  if (!stbi_write_png(partial.c_str(), int(frame.width), int(frame.height), 3, rgb.data(),
+                      int(frame.width * 3)))
+    throw std::runtime_error(path + ": cannot write the PNG");
+  std::filesystem::rename(partial, path);
 }
 
 }  // namespace
@@ -65,26 +110,24 @@ int main(int argc, char** argv) {
   Arguments args;
   try {
     args = parseArguments(argc, argv);
-  } catch (const spec::Error& e) {
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n%s", e.what(), kUsage);
     return 2;
   }
   try {
-    const spec::scene::Scene scene = args.scene == "builtin" ? spec::scene::makeBuiltinScene()
-                                                             : spec::scene::makeMirrorSphereScene();
-    if (scene.cameras.empty()) spec::fail("scene '" + args.scene + "'", "has no camera");
-    const spec::integration::HostFrame frame =
-        spec::integration::renderInHostEngine(scene, scene.cameras[0], args.host);
-    spec::image::writeImage(args.out, frame.image);
-    std::printf("host device: %s\nwrote %s (%ux%u)\n", frame.deviceName.c_str(), args.out.c_str(),
-                frame.image.width, frame.image.height);
-    for (const spec::gpu::PassTime& pass : frame.passTimes)
-      std::printf("  %-16s %8.3f ms\n", pass.name.c_str(), pass.milliseconds);
-    if (args.host.validation) {
-      std::printf("validation: %zu warnings/errors\n", frame.validationMessages.size());
-      if (!frame.validationMessages.empty()) return 1;
+    const spec::integration::HostRun run = spec::integration::runHost(args.host);
+    std::printf("host device: %s\n%u frames, %u in flight, %.2f ms per frame\n",
+                run.deviceName.c_str(), args.host.frames, args.host.framesInFlight,
+                run.milliseconds / args.host.frames);
+    for (const spec::integration::KeptFrame& frame : run.frames) {
+      const std::string path =
+          (std::filesystem::path(args.outDir) / ("frame_" + std::to_string(frame.frame) + ".png"))
+              .string();
+      writePng(path, frame);
+      std::printf("wrote %s\n", path.c_str());
     }
-    return 0;
+    if (args.host.validation) std::printf("validation: %zu messages\n", run.messages.size());
+    return run.messages.empty() ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
