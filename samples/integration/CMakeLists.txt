@@ -13,6 +13,7 @@ add_library(specular_integration_host
   host_frames.cpp
   host_geometry.cpp
   host_memory.cpp
+  host_pipeline.cpp
   host_reflections.cpp
   host_shadows.cpp
   host_vulkan.cpp

@@ -23,19 +23,6 @@ void checkOptions(const HostOptions& options) {
                                 ": not within 1..8");
 }
 
-// The host's own filter when it runs without the module.
-bool hostOnlyDevice(VkPhysicalDevice device, DeviceFeatures& features, std::string& why) {
-  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceFeatures2 available{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};
-  vkGetPhysicalDeviceFeatures2(device, &available);
-  if (!v13.dynamicRendering || !v13.synchronization2) {
-    why = "no dynamicRendering or synchronization2";
-    return false;
-  }
-  features.v13.dynamicRendering = features.v13.synchronization2 = VK_TRUE;
-  return true;
-}
-
 // One shadow layer per light, in light order.
 std::vector<glm::mat4> shadowMatrices(const scene::Scene& scene, std::vector<float>& texelSizes) {
   std::vector<glm::mat4> matrices;
@@ -181,7 +168,7 @@ HostRun runHost(const HostOptions& options) {
     OnExit destroyVulkan([&] { destroyHostVulkan(vk); });
     createHostInstance(vk, options.validation, log);
     createHostDevice(vk, options.reflections ? reflectionDeviceFilter(vk.instance)
-                                             : DeviceFilter(hostOnlyDevice));
+                                             : DeviceFilter(hostOwnFeatures));
     run.deviceName = vk.properties.deviceName;
     renderFrames(vk, options, log, run);
   }

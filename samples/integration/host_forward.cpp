@@ -1,5 +1,7 @@
 #include "samples/integration/host_forward.h"
 
+#include "samples/integration/host_pipeline.h"
+
 #include <host_forward_frag.spv.h>
 #include <host_forward_vert.spv.h>
 
@@ -11,100 +13,6 @@ struct DrawPush {
   glm::vec4 baseColor;
   glm::vec4 metallicRoughness;
 };
-
-template <size_t N>
-VkShaderModule shaderModule(VkDevice device, const uint32_t (&code)[N]) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = sizeof(code);
-  info.pCode = code;
-  VkShaderModule module = VK_NULL_HANDLE;
-  check(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
-  return module;
-}
-
-VkPipeline createPipeline(VkDevice device, VkPipelineLayout layout, VkFormat colorFormat,
-                          VkFormat depthFormat) {
-  VkShaderModule vertex = shaderModule(device, spv_host_forward_vert);
-  VkShaderModule fragment = shaderModule(device, spv_host_forward_frag);
-  VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = vertex;
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = fragment;
-  stages[1].pName = "main";
-
-  const VkVertexInputBindingDescription binding{0, sizeof(HostVertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  const VkVertexInputAttributeDescription attributes[2] = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HostVertex, normal)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HostVertex, position)}};
-  VkPipelineVertexInputStateCreateInfo vertexInput{
-      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = 1;
-  vertexInput.pVertexBindingDescriptions = &binding;
-  vertexInput.vertexAttributeDescriptionCount = 2;
-  vertexInput.pVertexAttributeDescriptions = attributes;
-  VkPipelineInputAssemblyStateCreateInfo assembly{
-      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{
-      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_BACK_BIT;
-  // Counter-clockwise front faces (engine/scene's convention); the camera's
-  // projection flips Y for Vulkan's framebuffer, which keeps them so.
-  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  raster.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo multisample{
-      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo depth{
-      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
-  VkPipelineColorBlendAttachmentState blendAttachment{};
-  blendAttachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                   VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
-  blend.pAttachments = &blendAttachment;
-  const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 2;
-  dynamic.pDynamicStates = dynamicStates;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &colorFormat;
-  rendering.depthAttachmentFormat = depthFormat;
-  if (depthFormat == VK_FORMAT_D24_UNORM_S8_UINT || depthFormat == VK_FORMAT_D32_SFLOAT_S8_UINT)
-    rendering.stencilAttachmentFormat = depthFormat;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &vertexInput;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.pDynamicState = &dynamic;
-  info.layout = layout;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  const VkResult result =
-      vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-  vkDestroyShaderModule(device, vertex, nullptr);
-  vkDestroyShaderModule(device, fragment, nullptr);
-  check(result, "vkCreateGraphicsPipelines (host forward pass)");
-  return pipeline;
-}
 
 }  // namespace
 
@@ -129,7 +37,17 @@ HostForward createHostForward(VkDevice device, VkFormat colorFormat, VkFormat de
     layoutInfo.pPushConstantRanges = &push;
     check(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &forward.layout),
           "vkCreatePipelineLayout");
-    forward.pipeline = createPipeline(device, forward.layout, colorFormat, depthFormat);
+    HostPipelineDesc pipeline;
+    pipeline.vertexCode = spv_host_forward_vert;
+    pipeline.vertexBytes = sizeof(spv_host_forward_vert);
+    pipeline.fragmentCode = spv_host_forward_frag;
+    pipeline.fragmentBytes = sizeof(spv_host_forward_frag);
+    pipeline.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HostVertex, normal)},
+                           {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HostVertex, position)}};
+    pipeline.colorFormat = colorFormat;
+    pipeline.depthFormat = depthFormat;
+    pipeline.name = "forward pass";
+    forward.pipeline = createHostPipeline(device, forward.layout, pipeline);
   } catch (...) {
     destroyHostForward(device, forward);
     throw;

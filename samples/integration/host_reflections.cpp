@@ -71,15 +71,7 @@ DeviceFilter reflectionDeviceFilter(VkInstance instance) {
       why = std::string("the reflection module: ") + requirements.reason;
       return false;
     }
-    VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceFeatures2 available{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};
-    vkGetPhysicalDeviceFeatures2(device, &available);
-    if (!v13.dynamicRendering || !v13.synchronization2) {
-      why = "the host: no dynamicRendering or synchronization2";
-      return false;
-    }
-    features.v13.dynamicRendering = VK_TRUE;  // the host's own passes
-    features.v13.synchronization2 = VK_TRUE;
+    if (!hostOwnFeatures(device, features, why)) return false;
     checkSpecular(specularEnableRequiredFeatures(&features.core, &features.v12, &features.v13),
                   "specularEnableRequiredFeatures");
     return true;

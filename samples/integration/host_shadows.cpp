@@ -6,82 +6,10 @@
 
 #include <host_shadow_vert.spv.h>
 
+#include "samples/integration/host_pipeline.h"
 #include "samples/integration/moving_scene.h"
 
 namespace spec::integration {
-namespace {
-
-VkPipeline createShadowPipeline(VkDevice device, VkPipelineLayout layout) {
-  VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  moduleInfo.codeSize = sizeof(spv_host_shadow_vert);
-  moduleInfo.pCode = spv_host_shadow_vert;
-  VkShaderModule vertex = VK_NULL_HANDLE;
-  check(vkCreateShaderModule(device, &moduleInfo, nullptr, &vertex), "vkCreateShaderModule");
-  VkPipelineShaderStageCreateInfo stage{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  stage.stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stage.module = vertex;
-  stage.pName = "main";
-  const VkVertexInputBindingDescription binding{0, sizeof(HostVertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  const VkVertexInputAttributeDescription position{1, 0, VK_FORMAT_R32G32B32_SFLOAT,
-                                                   offsetof(HostVertex, position)};
-  VkPipelineVertexInputStateCreateInfo vertexInput{
-      VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vertexInput.vertexBindingDescriptionCount = 1;
-  vertexInput.pVertexBindingDescriptions = &binding;
-  vertexInput.vertexAttributeDescriptionCount = 1;
-  vertexInput.pVertexAttributeDescriptions = &position;
-  VkPipelineInputAssemblyStateCreateInfo assembly{
-      VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  viewport.viewportCount = 1;
-  viewport.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo raster{
-      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
-  raster.cullMode = VK_CULL_MODE_NONE;  // the ground is open; both sides cast
-  raster.lineWidth = 1.0f;
-  // Slope-scaled bias against acne, with the receiver's normal offset.
-  raster.depthBiasEnable = VK_TRUE;
-  raster.depthBiasConstantFactor = 2.0f;
-  raster.depthBiasSlopeFactor = 1.5f;
-  VkPipelineMultisampleStateCreateInfo multisample{
-      VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo depth{
-      VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
-  depth.depthCompareOp = VK_COMPARE_OP_LESS;
-  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = 2;
-  dynamic.pDynamicStates = dynamicStates;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.depthAttachmentFormat = kHostShadowFormat;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-  info.stageCount = 1;
-  info.pStages = &stage;
-  info.pVertexInputState = &vertexInput;
-  info.pInputAssemblyState = &assembly;
-  info.pViewportState = &viewport;
-  info.pRasterizationState = &raster;
-  info.pMultisampleState = &multisample;
-  info.pDepthStencilState = &depth;
-  info.pColorBlendState = &blend;
-  info.pDynamicState = &dynamic;
-  info.layout = layout;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  const VkResult result =
-      vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
-  vkDestroyShaderModule(device, vertex, nullptr);
-  check(result, "vkCreateGraphicsPipelines (host shadow pass)");
-  return pipeline;
-}
-
-}  // namespace
 
 HostShadowPass createHostShadowPass(VkDevice device) {
   HostShadowPass pass;
@@ -92,7 +20,15 @@ HostShadowPass createHostShadowPass(VkDevice device) {
     layoutInfo.pPushConstantRanges = &push;
     check(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pass.layout),
           "vkCreatePipelineLayout");
-    pass.pipeline = createShadowPipeline(device, pass.layout);
+    HostPipelineDesc pipeline;
+    pipeline.vertexCode = spv_host_shadow_vert;
+    pipeline.vertexBytes = sizeof(spv_host_shadow_vert);
+    pipeline.attributes = {{1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(HostVertex, position)}};
+    pipeline.cullMode = VK_CULL_MODE_NONE;  // the ground is open; both sides cast
+    pipeline.depthBias = true;              // with the receiver's normal offset, no acne
+    pipeline.depthFormat = kHostShadowFormat;
+    pipeline.name = "shadow pass";
+    pass.pipeline = createHostPipeline(device, pass.layout, pipeline);
     VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sampler.magFilter = sampler.minFilter = VK_FILTER_LINEAR;
     sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;

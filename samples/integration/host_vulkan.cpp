@@ -90,6 +90,18 @@ void createHostInstance(HostVulkan& vk, bool validation, MessageLog& log) {
   check(create(vk.instance, &messenger, nullptr, &vk.messenger), "vkCreateDebugUtilsMessengerEXT");
 }
 
+bool hostOwnFeatures(VkPhysicalDevice device, DeviceFeatures& features, std::string& why) {
+  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 available{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};
+  vkGetPhysicalDeviceFeatures2(device, &available);
+  if (!v13.dynamicRendering || !v13.synchronization2) {
+    why = "the host: no dynamicRendering or synchronization2";
+    return false;
+  }
+  features.v13.dynamicRendering = features.v13.synchronization2 = VK_TRUE;
+  return true;
+}
+
 void createHostDevice(HostVulkan& vk, const DeviceFilter& filter) {
   uint32_t count = 0;
   check(vkEnumeratePhysicalDevices(vk.instance, &count, nullptr), "vkEnumeratePhysicalDevices");

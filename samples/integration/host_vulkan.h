@@ -70,6 +70,10 @@ void createHostInstance(HostVulkan& vk, bool validation, MessageLog& log);
 using DeviceFilter =
     std::function<bool(VkPhysicalDevice device, DeviceFeatures& features, std::string& why)>;
 
+// The host's own needs (its passes use dynamic rendering and synchronization2),
+// as a DeviceFilter.
+bool hostOwnFeatures(VkPhysicalDevice device, DeviceFeatures& features, std::string& why);
+
 // Creates the device on the first physical device that `filter` accepts and
 // that has a queue family with graphics and compute. Throws, listing every
 // device's reason, when none does.
