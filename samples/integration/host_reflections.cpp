@@ -115,8 +115,9 @@ HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& 
       checkSpecular(specularCreateMesh(reflections.context, &mesh, &handle), "specularCreateMesh");
       reflections.meshes.push_back(handle);
     }
-    // The mirror in its own space: a sphere about its origin; it moves with
-    // its instance's transform, at no cost.
+    // The mirror in its own space: a sphere about its origin. Its instance's
+    // transform (translation, rotation, uneven scale) makes it the moving
+    // ellipsoid each frame, at no cost.
     SpecularReflectorShapeDesc shape{SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC, sizeof(shape)};
     shape.kind = SPECULAR_REFLECTOR_SPHERE;
     shape.radii[0] = kMirrorRadius;

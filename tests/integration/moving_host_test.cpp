@@ -6,10 +6,9 @@
 // same frame (movingScene(f) rebuilt), and the host's messenger must have seen
 // no validation message, synchronization validation included, and no object
 // left at vkDestroyDevice.
-#include <algorithm>
-#include <iterator>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -51,7 +50,7 @@ image::ImageRGBA toImage(const KeptFrame& frame) {
 }
 
 // Where the reference sees the mirror, eroded by 2 px so that the silhouette
-// (a tessellated sphere in the raster, the exact one in the reference) and the
+// (a tessellated ellipsoid in the raster, the exact one in the reference) and the
 // edges of objects in front of it are left out: what is compared is the
 // reflection inside the mirror.
 image::Mask mirrorMask(const reference::ReferenceResult& reference) {
@@ -122,8 +121,9 @@ TEST(MovingHostTest, EveryKeptFrameMatchesTheReferenceOfThatFrame) {
     EXPECT_LE(error.meanAbsError, kKept[i].maxMeanAbsError) << "frame " << frame;
     EXPECT_EQ(error.nonFinitePixels, 0u) << "frame " << frame;
     // Without the module the mirror shows only its highlights: measured MAE
-    // 0.22 to 0.26, 44 to 1200 times the error with it.
+    // 0.22 to 0.26, about 45 to 1100 times the error with it.
     EXPECT_GE(without.meanAbsError, 10.0 * error.meanAbsError) << "frame " << frame;
+    // SPECULAR_KEEP_IMAGES=1 keeps them from a passing run too, to look at.
     if (HasFailure() || std::getenv("SPECULAR_KEEP_IMAGES")) {
       spec::testing::writeTestImage("host_" + std::to_string(frame), actual);
       spec::testing::writeTestImage("expected_" + std::to_string(frame), expected.image);
