@@ -50,6 +50,37 @@ std::string deviceList(const std::vector<VkPhysicalDevice>& devices) {
 
 }  // namespace
 
+std::string missingFormatFeature(VkPhysicalDevice device) {
+  const struct {
+    VkFormat format;
+    const char* name;
+    VkFormatFeatureFlags2 needed;
+  } formats[] = {
+      {VK_FORMAT_R32G32B32A32_SFLOAT, "R32G32B32A32_SFLOAT",
+       VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT |
+           VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT},
+      {VK_FORMAT_D32_SFLOAT_S8_UINT, "D32_SFLOAT_S8_UINT",
+       VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT},
+      {VK_FORMAT_D32_SFLOAT, "D32_SFLOAT",
+       VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT |
+           VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT},
+  };
+  for (const auto& f : formats) {
+    VkFormatProperties3 properties3{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+    VkFormatProperties2 properties{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &properties3};
+    vkGetPhysicalDeviceFormatProperties2(device, f.format, &properties);
+    const VkFormatFeatureFlags2 missing = f.needed & ~properties3.optimalTilingFeatures;
+    if (missing & VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT)
+      return std::string("no blending on ") + f.name + " colour targets";
+    if (missing & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT)
+      return std::string("no linear filtering of ") + f.name;
+    if (missing & VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT)
+      return std::string("no depth-comparison sampling of ") + f.name;
+    if (missing) return std::string("no attachment or sampling of ") + f.name;
+  }
+  return {};
+}
+
 std::string unsuitableReason(VkPhysicalDevice device, uint32_t* queueFamily) {
   VkPhysicalDeviceProperties properties;
   vkGetPhysicalDeviceProperties(device, &properties);
@@ -61,10 +92,8 @@ std::string unsuitableReason(VkPhysicalDevice device, uint32_t* queueFamily) {
   if (!supported.vulkan13.dynamicRendering) return "no dynamicRendering";
   if (!supported.vulkan13.synchronization2) return "no synchronization2";
   if (!supported.vulkan13.maintenance4) return "no maintenance4";
-  if (!core.vertexPipelineStoresAndAtomics) return "no vertexPipelineStoresAndAtomics";
-  if (!core.fragmentStoresAndAtomics) return "no fragmentStoresAndAtomics";
-  if (!core.multiDrawIndirect) return "no multiDrawIndirect";
   if (!core.drawIndirectFirstInstance) return "no drawIndirectFirstInstance";
+  if (std::string missing = missingFormatFeature(device); !missing.empty()) return missing;
 
   uint32_t count = 0;
   vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
@@ -130,10 +159,7 @@ void chooseFeatures(VkPhysicalDevice device, EnabledFeatures& enabled) {
   // Mandatory in 1.3, and needed: glslang's SPIR-V 1.6 declares local sizes with LocalSizeId.
   enabled.vulkan13.maintenance4 = VK_TRUE;
   VkPhysicalDeviceFeatures& core = enabled.features2.features;
-  core.vertexPipelineStoresAndAtomics = VK_TRUE;  // the reflected-vertex pass reads solver output
-  core.fragmentStoresAndAtomics = VK_TRUE;
-  core.multiDrawIndirect = VK_TRUE;
-  core.drawIndirectFirstInstance = VK_TRUE;
+  core.drawIndirectFirstInstance = VK_TRUE;  // the reflected scene's instance in firstInstance
   core.samplerAnisotropy = supported.features2.features.samplerAnisotropy;
   enabled.features2.pNext = &enabled.vulkan13;
 }

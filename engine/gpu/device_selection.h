@@ -15,12 +15,22 @@ struct DeviceChoice {
   uint32_t queueFamily = 0;  // graphics + compute
 };
 
-// Empty when `device` has everything the project needs (Vulkan 1.3,
-// dynamicRendering, synchronization2, maintenance4, vertexPipelineStoresAndAtomics,
-// fragmentStoresAndAtomics, multiDrawIndirect, drawIndirectFirstInstance and a
-// graphics+compute queue family, whose index goes to *queueFamily); otherwise
-// what is missing, e.g. "no synchronization2".
+// Empty when `device` has everything the project's passes use (Vulkan 1.3,
+// dynamicRendering, synchronization2, maintenance4, drawIndirectFirstInstance,
+// the format features of requiredFormatFeatures, and a graphics+compute queue
+// family, whose index goes to *queueFamily); otherwise what is missing, e.g.
+// "no synchronization2". Nothing unused is asked for: no vertex or fragment
+// stage writes a buffer, and every indirect draw has drawCount 1.
 std::string unsuitableReason(VkPhysicalDevice device, uint32_t* queueFamily);
+
+// Empty when the formats the passes render to and sample have the features
+// they rely on (optimal tiling): RGBA32F colour targets with blending (the
+// reflections are added onto engine/render's RGBA32F target) and linear
+// filtering (cube maps, mesh reflector cube maps), D32_SFLOAT_S8_UINT as a
+// depth-stencil attachment, D32_SFLOAT attachment + sampled with depth
+// comparison (shadow maps; a comparison sampler needs that, not linear
+// filtering); otherwise the first missing one.
+std::string missingFormatFeature(VkPhysicalDevice device);
 
 // The device at `requestedIndex` (>= 0), else at env SPECULAR_DEVICE when set,
 // else the first suitable one. Throws spec::Error naming the index source for

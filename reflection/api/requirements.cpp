@@ -29,14 +29,14 @@ const char* const kRequiredFormatFeatureNames =
     "R8G8B8A8_UNORM: SAMPLED_IMAGE, TRANSFER_DST; "
     "the host's colour format: COLOR_ATTACHMENT_BLEND; "
     "the host's mask depth format: SAMPLED_IMAGE; "
-    "the host's shadow-map format: SAMPLED_IMAGE, SAMPLED_IMAGE_FILTER_LINEAR";
+    "the host's shadow-map format: SAMPLED_IMAGE, SAMPLED_IMAGE_DEPTH_COMPARISON";
 
 namespace {
 
 struct InstanceFunctions {
   PFN_vkGetPhysicalDeviceProperties properties = nullptr;
   PFN_vkGetPhysicalDeviceFeatures2 features2 = nullptr;
-  PFN_vkGetPhysicalDeviceFormatProperties formatProperties = nullptr;
+  PFN_vkGetPhysicalDeviceFormatProperties2 formatProperties = nullptr;
 };
 
 InstanceFunctions load(VkInstance instance, PFN_vkGetInstanceProcAddr gipa) {
@@ -45,12 +45,12 @@ InstanceFunctions load(VkInstance instance, PFN_vkGetInstanceProcAddr gipa) {
       gipa(instance, "vkGetPhysicalDeviceProperties"));
   f.features2 = reinterpret_cast<PFN_vkGetPhysicalDeviceFeatures2>(
       gipa(instance, "vkGetPhysicalDeviceFeatures2"));
-  f.formatProperties = reinterpret_cast<PFN_vkGetPhysicalDeviceFormatProperties>(
-      gipa(instance, "vkGetPhysicalDeviceFormatProperties"));
+  f.formatProperties = reinterpret_cast<PFN_vkGetPhysicalDeviceFormatProperties2>(
+      gipa(instance, "vkGetPhysicalDeviceFormatProperties2"));
   if (!f.properties || !f.features2 || !f.formatProperties)
     apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
             "getInstanceProcAddr gives no vkGetPhysicalDeviceProperties/Features2/"
-            "FormatProperties for this instance");
+            "FormatProperties2 for this instance");
   return f;
 }
 
@@ -72,26 +72,28 @@ std::string formatName(VkFormat format) {
 }
 
 struct FeatureBit {
-  VkFormatFeatureFlags bit;
+  VkFormatFeatureFlags2 bit;
   const char* name;
 };
 
 constexpr FeatureBit kFeatureBits[] = {
-    {VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT, "COLOR_ATTACHMENT"},
-    {VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT, "COLOR_ATTACHMENT_BLEND"},
-    {VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT, "SAMPLED_IMAGE"},
-    {VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT, "SAMPLED_IMAGE_FILTER_LINEAR"},
-    {VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, "DEPTH_STENCIL_ATTACHMENT"},
-    {VK_FORMAT_FEATURE_TRANSFER_DST_BIT, "TRANSFER_DST"},
+    {VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT, "COLOR_ATTACHMENT"},
+    {VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT, "COLOR_ATTACHMENT_BLEND"},
+    {VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT, "SAMPLED_IMAGE"},
+    {VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT, "SAMPLED_IMAGE_FILTER_LINEAR"},
+    {VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT, "SAMPLED_IMAGE_DEPTH_COMPARISON"},
+    {VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT, "DEPTH_STENCIL_ATTACHMENT"},
+    {VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT, "TRANSFER_DST"},
 };
 
 // Empty when `format` has every feature of `needed` with optimal tiling.
 std::string missingFormatFeature(const InstanceFunctions& f, VkPhysicalDevice device,
-                                 VkFormat format, VkFormatFeatureFlags needed, const char* role) {
-  VkFormatProperties properties{};
+                                 VkFormat format, VkFormatFeatureFlags2 needed, const char* role) {
+  VkFormatProperties3 properties3{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+  VkFormatProperties2 properties{VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, &properties3};
   f.formatProperties(device, format, &properties);
   for (const FeatureBit& feature : kFeatureBits) {
-    if ((needed & feature.bit) && !(properties.optimalTilingFeatures & feature.bit))
+    if ((needed & feature.bit) && !(properties3.optimalTilingFeatures & feature.bit))
       return formatName(format) + " (" + role + ") lacks " + feature.name;
   }
   return {};
@@ -130,25 +132,25 @@ RequirementCheck checkRequirements(VkInstance instance, VkPhysicalDevice device,
     }
   }
 
-  constexpr VkFormatFeatureFlags kSampledDepth = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+  constexpr VkFormatFeatureFlags2 kSampledDepth = VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT;
   const struct {
     VkFormat format;
-    VkFormatFeatureFlags needed;
+    VkFormatFeatureFlags2 needed;
     const char* role;
   } formats[] = {
       {VK_FORMAT_R32G32B32A32_SFLOAT,
-       VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
-           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+       VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT |
+           VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
        "reflected radiance and mesh reflector cube maps"},
       {VK_FORMAT_D32_SFLOAT,
-       VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT,
+       VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT,
        "back-face depth"},
       {VK_FORMAT_R8G8B8A8_UNORM,
-       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT,
+       VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT,
        "base colour stand-in"},
-      {colorFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT, "the host's colour target"},
+      {colorFormat, VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT, "the host's colour target"},
       {maskDepthFormat, kSampledDepth, "the host's mask depth"},
-      {shadowMapFormat, kSampledDepth | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
+      {shadowMapFormat, kSampledDepth | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT,
        "the host's shadow maps"},
   };
   for (const auto& format : formats) {
@@ -157,7 +159,7 @@ RequirementCheck checkRequirements(VkInstance instance, VkPhysicalDevice device,
     if (!check.missing.empty()) return check;
   }
   for (VkFormat candidate : {VK_FORMAT_D32_SFLOAT_S8_UINT, VK_FORMAT_D24_UNORM_S8_UINT}) {
-    if (missingFormatFeature(f, device, candidate, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT,
+    if (missingFormatFeature(f, device, candidate, VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT,
                              "")
             .empty()) {
       check.depthStencilFormat = candidate;

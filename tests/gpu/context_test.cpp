@@ -12,6 +12,7 @@
 #include "engine/gpu/check.h"
 #include "engine/gpu/commands.h"
 #include "engine/gpu/context.h"
+#include "engine/gpu/device_selection.h"
 #include "engine/gpu/image.h"
 #include "tests/support/gpu_test.h"
 
@@ -66,6 +67,23 @@ TEST_F(ContextTest, FixtureCheckFailsOnAValidationMessage) {
   current = &ctx();
   EXPECT_NONFATAL_FAILURE(spec::testing::expectNoValidationMessages(*current), "01198");
   EXPECT_EQ(validationMessageCount(ctx()), 0u);  // the check clears what it reported
+}
+
+// The device is asked only for what the passes use (the whole suite runs on a
+// device created this way, under validation), and the format features they
+// rely on are checked.
+TEST_F(ContextTest, AsksOnlyForUsedFeaturesAndChecksFormats) {
+  EnabledFeatures enabled;
+  chooseFeatures(ctx().physicalDevice, enabled);
+  const VkPhysicalDeviceFeatures& core = enabled.features2.features;
+  EXPECT_FALSE(core.vertexPipelineStoresAndAtomics);
+  EXPECT_FALSE(core.fragmentStoresAndAtomics);
+  EXPECT_FALSE(core.multiDrawIndirect);
+  EXPECT_TRUE(core.drawIndirectFirstInstance);
+  EXPECT_TRUE(enabled.vulkan13.synchronization2 && enabled.vulkan13.dynamicRendering);
+  EXPECT_EQ(missingFormatFeature(ctx().physicalDevice), "");
+  uint32_t family = 0;
+  EXPECT_EQ(unsuitableReason(ctx().physicalDevice, &family), "");
 }
 
 TEST(ContextErrors, LeakedObjectIsReportedAtDestruction) {
