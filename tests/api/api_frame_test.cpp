@@ -88,18 +88,21 @@ TEST_F(ApiFrameTest, MatchesTheBuiltInExactPath) {
   EXPECT_GT(unreflected.meanAbsError, 0.05);
 }
 
-// Frame 0 as built; frame 1: the touching sphere moved away and up; frame 2:
-// the mirror moved too. Each frame is compared with the reference of that
+// Frame 0 as built; frame 1: the touching sphere moved to the mirror's other
+// side, 10 cm off its surface; frame 2: the mirror moved too. Each frame is compared with the reference of that
 // frame's scene on the pixels where both see the mirror, and must beat the
 // first frame's picture (what a module that ignored motion would show).
 TEST_F(ApiFrameTest, MovingObjectAndReflectorMatchTheReferenceOfEachFrame) {
   const passes_test::TestScene t = passes_test::contactScene();
   TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
-  const glm::mat4 sphere0 = host.scene.instances[kSphere].transform;
   const glm::mat4 mirror0 = host.scene.instances[kMirror].transform;
   Frame first;
   for (int f = 0; f < 3; ++f) {
-    if (f == 1) moveInstance(ctx(), commandPool(), host, kSphere, at({-0.35f, 0.45f, 0.25f}) * sphere0);
+    if (f == 1) {  // to the other side of the mirror, as seen from the camera
+      const glm::vec3 center(0.0f, 1.5f, 0.0f);
+      const glm::vec3 side = glm::normalize(glm::vec3(-0.65f, -0.1f, 0.7f));
+      moveInstance(ctx(), commandPool(), host, kSphere, at(center + side * 1.45f));
+    }
     if (f == 2) moveInstance(ctx(), commandPool(), host, kMirror, at({0.3f, 0.0f, -0.2f}) * mirror0);
     const Frame frame = renderFrame(ctx(), commandPool(), host, t.camera);
     const reference::ReferenceResult expected = referenceOf(host.scene, t.camera);
