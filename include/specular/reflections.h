@@ -318,7 +318,8 @@ typedef struct SpecularContextDesc {
  * which dispatch on the VkDevice, so any device made through the loader
  * works; a host that bypasses the loader is not supported yet);
  * allocationCallbacks are accepted but not yet passed on (null is used);
- * memoryBlockSize is read but each resource still gets its own allocation. */
+ * memoryBlockSize is read but each resource still gets its own allocation;
+ * the solver's own compute pipelines do not use pipelineCache (the others do). */
 SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
 
 /* Destroys the context and everything still alive that was created from it.
@@ -399,17 +400,21 @@ typedef struct SpecularReflectorShapeDesc {
   /* MESH only. */
   SpecularMesh mesh;        /* the reflector's geometry */
   uint32_t cubeFaceSize;    /* texels per cube-map face edge; 0: 256 */
-  /* The mesh's data on the CPU, read during this call only: this version
-   * builds the cube map of r(d) on the CPU from it (a GPU build is planned,
-   * then these are ignored). Tightly packed float3 positions and normals
-   * (the mesh's vertexCount each, object space) and uint32 indices (its
-   * indexCount, relative to firstVertex: in [0, vertexCount)). */
+  /* The mesh's data on the CPU, read during this call only: the cube map of
+   * r(d) itself is built on the GPU from the mesh's buffers, but the CPU copy
+   * is checked for star-shapedness around `origin` (384 rays: a mesh that
+   * fails gets SPECULAR_ERROR_NOT_STAR_SHAPED; one that fails only between
+   * those rays is not detected) and binned into the build's tiles. Tightly
+   * packed float3 positions (the mesh's vertexCount, object space) and uint32
+   * indices (its indexCount, relative to firstVertex: in [0, vertexCount));
+   * cpuNormals is not read. */
   const float* cpuPositions;
   const float* cpuNormals;
   const uint32_t* cpuIndices;
-  /* MESH only: the cube map's upload is recorded here (a copy from a staging
-   * buffer and a layout transition); the host submits it before, or in, the
-   * command buffer of its next specularRecordFrame, on the same queue. */
+  /* MESH only: the cube map's build is recorded here (a compute dispatch
+   * reading the mesh's buffers, then a layout transition); the host submits
+   * it before, or in, the command buffer of its next specularRecordFrame, on
+   * the same queue, with the mesh's buffers already written. */
   VkCommandBuffer uploadCommandBuffer;
 } SpecularReflectorShapeDesc;
 
