@@ -23,6 +23,7 @@ specular_add_shaders(specular_shaders
   reflector_surface.vert
   reflection_composite.frag
   envmap_reflection.frag
+  host/host_cube_build.comp
   host/host_transform.comp
   host/host_results_to_world.comp
   host/host_compact.comp

@@ -1,17 +1,20 @@
 # The public host API (include/specular/reflections.h): the module recorded
 # into a host engine's own Vulkan frame, on its device, with its geometry,
-# targets, lights and shadow maps. Nothing here includes engine/render.
+# targets, lights and shadow maps. Nothing here includes engine/render, and
+# nothing needs Embree (mesh reflectors' cube maps are built on the GPU).
 add_library(specular_reflections
   api_context.cpp
   api_errors.cpp
   api_objects.cpp
   api_pipelines.cpp
+  cube_build.cpp
   frame_plan.cpp
   frame_record.cpp
   frame_slot.cpp
+  host_instance.cpp
   requirements.cpp
 )
 target_include_directories(specular_reflections PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(specular_reflections
   PUBLIC Vulkan::Vulkan
-  PRIVATE specular_solver specular_gpu specular_scene specular_shaders glm::glm)
+  PRIVATE specular_solver_core specular_gpu specular_scene specular_shaders glm::glm)

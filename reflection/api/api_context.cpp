@@ -130,9 +130,9 @@ void destroyContextObjects(SpecularContext_T& c) {
   for (FrameSlot& slot : c.slots) destroyFrameSlot(device, slot);
   for (Deferred& d : c.deferred) d.release();
   c.deferred.clear();
-  for (gpu::Buffer& b : c.pendingStaging) gpu::destroyBuffer(device, b);
-  for (auto& list : c.slotStaging)
-    for (gpu::Buffer& b : list) gpu::destroyBuffer(device, b);
+  for (auto& release : c.pendingReleases) release();
+  for (auto& list : c.slotReleases)
+    for (auto& release : list) release();
   for (auto& shape : c.shapes)
     if (shape->cube.image.image) destroyReflectorCubeMap(device, shape->cube);
   c.shapes.clear();
@@ -184,7 +184,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     c->pipelines = createPipelines(c->gpu.device, c->desc.pipelineCache, c->desc.colorFormat,
                                    c->depthStencilFormat, c->desc.maskSource);
     c->slots.resize(c->desc.framesInFlight);
-    c->slotStaging.resize(c->desc.framesInFlight);
+    c->slotReleases.resize(c->desc.framesInFlight);
     *context = c.release();
   });
 }

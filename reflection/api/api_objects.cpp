@@ -8,12 +8,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "engine/gpu/barriers.h"
 #include "engine/gpu/image.h"
-#include "engine/gpu/sampler.h"
-#include "engine/scene/scene.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_state.h"
+#include "reflection/api/cube_build.h"
 #include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::reflection::api {
@@ -90,60 +88,6 @@ bool finite(const float* v, int n) {
   return true;
 }
 
-// The mesh's CPU copy as a one-instance scene in its own space, for the CPU
-// cube-map builder.
-scene::Scene meshScene(const SpecularReflectorShapeDesc& d, const SpecularMeshDesc& mesh) {
-  if (!d.cpuPositions || !d.cpuNormals || !d.cpuIndices)
-    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
-            "desc: a MESH reflector needs cpuPositions, cpuNormals and cpuIndices");
-  scene::Scene s;
-  scene::Mesh& m = s.meshes.emplace_back();
-  m.name = "reflector mesh";
-  m.vertices.resize(mesh.vertexCount);
-  for (uint32_t i = 0; i < mesh.vertexCount; ++i) {
-    m.vertices[i].position = glm::make_vec3(d.cpuPositions + 3 * size_t(i));
-    m.vertices[i].normal = glm::make_vec3(d.cpuNormals + 3 * size_t(i));
-    if (!finite(d.cpuPositions + 3 * size_t(i), 3) || !finite(d.cpuNormals + 3 * size_t(i), 3))
-      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
-              "desc.cpuPositions/cpuNormals: vertex " + std::to_string(i) + " is not finite");
-  }
-  m.indices.assign(d.cpuIndices, d.cpuIndices + mesh.indexCount);
-  for (uint32_t index : m.indices)
-    if (index >= mesh.vertexCount)
-      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.cpuIndices: index " + std::to_string(index) +
-                                                   " is out of range (" +
-                                                   std::to_string(mesh.vertexCount) + " vertices)");
-  s.materials.emplace_back();
-  scene::Instance& instance = s.instances.emplace_back();
-  instance.name = "reflector mesh";
-  return s;
-}
-
-// The cube map's upload recorded into the host's command buffer; the staging
-// buffer waits in pendingStaging until the frame it is submitted with finishes.
-void recordCubeUpload(SpecularContext_T& c, VkCommandBuffer cmd, const ReflectorCubeMap& cube,
-                      GpuReflectorCubeMap& gpuCube) {
-  const VkDeviceSize bytes = cube.texels.size() * sizeof(float);
-  gpu::Buffer staging = gpu::createBuffer(c.gpu, bytes, 0, gpu::MemoryDomain::Upload);
-  std::memcpy(staging.mapped, cube.texels.data(), bytes);
-  c.pendingStaging.push_back(staging);
-  gpuCube.image = gpu::createCubeImage(c.gpu, cube.faceSize, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                       VK_IMAGE_USAGE_SAMPLED_BIT);
-  gpu::SamplerDesc sampler;
-  sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
-  sampler.maxLod = 0.0f;
-  gpuCube.sampler = gpu::createSampler(c.gpu.device, sampler);
-  gpu::transitionImage(cmd, gpuCube.image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-                       gpu::image_use::Undefined, gpu::image_use::TransferDestination);
-  VkBufferImageCopy region{};
-  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
-  region.imageExtent = {cube.faceSize, cube.faceSize, 1};
-  vkCmdCopyBufferToImage(cmd, staging.buffer, gpuCube.image.image,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-  gpu::transitionImage(cmd, gpuCube.image.image, VK_IMAGE_ASPECT_COLOR_BIT,
-                       gpu::image_use::TransferDestination, gpu::image_use::ComputeSampled);
-}
-
 void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
                 SpecularReflectorShape_T& shape) {
   shape.kind = d.kind;
@@ -174,17 +118,19 @@ void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
     apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.mesh is not a live mesh of this context");
   if (!d.uploadCommandBuffer)
     apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.uploadCommandBuffer is null");
-  const scene::Scene s = meshScene(d, d.mesh->desc);
   const glm::vec3 origin = glm::make_vec3(d.origin);
-  auto cube = std::make_shared<ReflectorCubeMap>(
-      buildCubeMapFromMesh(s, 0, origin, d.cubeFaceSize ? d.cubeFaceSize : 256));
-  shape.model = cubeMapReflector(cube, side);
-  float radius = 0.0f;
-  for (const scene::Vertex& v : s.meshes[0].vertices)
-    radius = std::max(radius, glm::length(v.position - origin));
+  const uint32_t faceSize = d.cubeFaceSize ? d.cubeFaceSize : 256;
+  shape.boundsRadius = checkStarShaped(d, d.mesh->desc, origin);
   shape.boundsCenter = origin;
-  shape.boundsRadius = radius;
-  recordCubeUpload(c, d.uploadCommandBuffer, *cube, shape.cube);
+  // The texels live on the GPU only (built below); the model carries the
+  // cube's size and O for the solver's parameters.
+  auto cube = std::make_shared<ReflectorCubeMap>();
+  cube->faceSize = faceSize;
+  cube->origin = origin;
+  shape.model = cubeMapReflector(cube, side);
+  recordCubeBuild(c, d.uploadCommandBuffer, *d.mesh, origin, faceSize,
+                  binTriangles(d.cpuPositions, d.cpuIndices, d.mesh->desc.indexCount, origin),
+                  shape.cube);
 }
 
 // Queues `release` until every slot has been recorded again.

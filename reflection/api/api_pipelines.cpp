@@ -7,6 +7,7 @@
 #include "engine/gpu/scope_exit.h"
 #include "engine/gpu/shader_module.h"
 #include "host_compact_comp.spv.h"
+#include "host_cube_build_comp.spv.h"
 #include "host_composite_frag.spv.h"
 #include "host_mask_depth_frag.spv.h"
 #include "host_mask_id_frag.spv.h"
@@ -94,6 +95,19 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     p.compact = gpu::createComputePipeline(device, p.computeLayout, compact.module, nullptr,
                                            "main", cache);
   }
+  {
+    // The mesh cube-map build: the mesh set, then its HostInstance and the cube.
+    const gpu::DescriptorBinding bindings[] = {
+        {0, kStorage, kCompute}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
+        {2, kStorage, kCompute}};
+    p.cubeBuildSet = gpu::createDescriptorSetLayout(device, bindings);
+    const VkDescriptorSetLayout sets[] = {p.meshSet, p.cubeBuildSet};
+    const VkPushConstantRange push{kCompute, 0, 5 * sizeof(uint32_t)};
+    p.cubeBuildLayout = gpu::createPipelineLayout(device, sets, {&push, 1});
+    Module build(device, spv_host_cube_build_comp);
+    p.cubeBuild = gpu::createComputePipeline(device, p.cubeBuildLayout, build.module, nullptr,
+                                             "main", cache);
+  }
   gpu::GraphicsPipelineDesc moduleTarget;  // reflected radiance + the module's depth-stencil
   moduleTarget.colorFormats = {kReflectionFormat};
   moduleTarget.depthFormat = depthStencilFormat;
@@ -166,12 +180,14 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
 
 void destroyPipelines(VkDevice device, Pipelines& p) {
   const VkPipeline pipelines[] = {p.transform, p.resultsToWorld, p.compact, p.backFaces[0],
-                                  p.backFaces[1], p.mask, p.reflected, p.composite};
+                                  p.backFaces[1], p.mask, p.reflected, p.composite, p.cubeBuild};
   for (VkPipeline pipeline : pipelines)
     if (pipeline) vkDestroyPipeline(device, pipeline, nullptr);
   if (p.computeLayout) vkDestroyPipelineLayout(device, p.computeLayout, nullptr);
   if (p.drawLayout) vkDestroyPipelineLayout(device, p.drawLayout, nullptr);
-  const VkDescriptorSetLayout layouts[] = {p.meshSet, p.computeSet, p.drawSet, p.textureSet};
+  if (p.cubeBuildLayout) vkDestroyPipelineLayout(device, p.cubeBuildLayout, nullptr);
+  const VkDescriptorSetLayout layouts[] = {p.meshSet, p.computeSet, p.drawSet, p.textureSet,
+                                           p.cubeBuildSet};
   for (VkDescriptorSetLayout layout : layouts)
     if (layout) vkDestroyDescriptorSetLayout(device, layout, nullptr);
   p = Pipelines{};

@@ -89,6 +89,9 @@ struct Pipelines {
   VkPipeline mask = VK_NULL_HANDLE;
   VkPipeline reflected = VK_NULL_HANDLE;
   VkPipeline composite = VK_NULL_HANDLE;
+  VkDescriptorSetLayout cubeBuildSet = VK_NULL_HANDLE;
+  VkPipelineLayout cubeBuildLayout = VK_NULL_HANDLE;
+  VkPipeline cubeBuild = VK_NULL_HANDLE;
 };
 
 }  // namespace spec::reflection::api
@@ -110,8 +113,9 @@ struct SpecularContext_T {
   std::vector<std::unique_ptr<SpecularMesh_T>> meshes;
   std::vector<std::unique_ptr<SpecularReflectorShape_T>> shapes;
   std::vector<spec::reflection::api::Deferred> deferred;
-  // Staging buffers of uploads recorded by the host, released with the slot of
-  // the next recorded frame (the host submits them before or with it).
-  std::vector<spec::gpu::Buffer> pendingStaging;
-  std::vector<std::vector<spec::gpu::Buffer>> slotStaging;  // per slot
+  // What GPU work recorded outside a frame (a cube-map build) still uses,
+  // released with the slot of the next recorded frame (the host submits that
+  // work before or with it), then when that slot is recorded again.
+  std::vector<std::function<void()>> pendingReleases;
+  std::vector<std::vector<std::function<void()>>> slotReleases;  // per slot
 };

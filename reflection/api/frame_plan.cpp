@@ -10,6 +10,7 @@
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/frame_slot.h"
+#include "reflection/api/host_instance.h"
 #include "engine/base/error.h"
 #include "reflection/shape/ellipsoid_transform.h"
 #include "reflection/solver/reflector_model.h"
@@ -78,33 +79,6 @@ void checkProjection(const glm::mat4& p) {
   const float near = (p[2][2] * -1.0f + p[3][2]) / 1.0f;
   const float far = (p[2][2] * -2.0f + p[3][2]) / 2.0f;
   if (!(far > near)) bad("frame.projection maps far points to smaller depth (reversed Z is not supported)");
-}
-
-gpu_shared::HostInstance drawEntry(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld,
-                                   const SpecularMaterial& material, uint32_t resultBase,
-                                   uint32_t compactedFirst) {
-  const SpecularMeshDesc& d = mesh.desc;
-  gpu_shared::HostInstance h{};
-  h.objectToWorld = objectToWorld;
-  h.normalToWorld = glm::mat4(glm::transpose(glm::inverse(glm::mat3(objectToWorld))));
-  h.baseColor = glm::vec4(glm::make_vec3(material.baseColor), 1.0f);
-  h.emissive = glm::vec4(glm::make_vec3(material.emissive), 0.0f);
-  h.metallic = material.metallic;
-  h.roughness = material.roughness;
-  h.resultBase = resultBase;
-  h.firstVertex = d.firstVertex;
-  h.positionOffset = uint32_t(d.positions.offset / 4);
-  h.positionStride = d.positions.stride / 4;
-  h.normalOffset = uint32_t(d.normals.offset / 4);
-  h.normalStride = d.normals.stride / 4;
-  h.hasUv = d.uvs.buffer ? 1u : 0u;
-  h.uvOffset = d.uvs.buffer ? uint32_t(d.uvs.offset / 4) : 0u;
-  h.uvStride = d.uvs.buffer ? d.uvs.stride / 4 : 0u;
-  h.indexOffset = uint32_t(d.indexOffset / 4);
-  h.index16 = d.indexType == VK_INDEX_TYPE_UINT16 ? 1u : 0u;
-  h.triangleCount = d.indexCount / 3;
-  h.compactedFirst = compactedFirst;
-  return h;
 }
 
 void checkMaterial(const SpecularMaterial& m, const SpecularMesh_T& mesh, const std::string& name) {

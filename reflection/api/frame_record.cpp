@@ -319,9 +319,9 @@ void beginSlot(SpecularContext_T& c, uint32_t slotIndex) {
   }
   c.deferred = std::move(kept);
   for (Deferred& d : due) d.release();
-  for (gpu::Buffer& b : c.slotStaging[slotIndex]) gpu::destroyBuffer(c.gpu.device, b);
-  c.slotStaging[slotIndex] = std::move(c.pendingStaging);
-  c.pendingStaging.clear();
+  for (auto& release : c.slotReleases[slotIndex]) release();
+  c.slotReleases[slotIndex] = std::move(c.pendingReleases);
+  c.pendingReleases.clear();
 }
 
 }  // namespace

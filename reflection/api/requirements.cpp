@@ -23,7 +23,8 @@ namespace spec::reflection::api {
 const char* const kRequiredFeatureNames =
     "synchronization2, dynamicRendering, maintenance4, drawIndirectFirstInstance";
 const char* const kRequiredFormatFeatureNames =
-    "R32G32B32A32_SFLOAT: COLOR_ATTACHMENT, SAMPLED_IMAGE, SAMPLED_IMAGE_FILTER_LINEAR; "
+    "R32G32B32A32_SFLOAT: COLOR_ATTACHMENT, SAMPLED_IMAGE, SAMPLED_IMAGE_FILTER_LINEAR, "
+    "STORAGE_IMAGE; "
     "D32_SFLOAT: DEPTH_STENCIL_ATTACHMENT, SAMPLED_IMAGE; "
     "D32_SFLOAT_S8_UINT or D24_UNORM_S8_UINT: DEPTH_STENCIL_ATTACHMENT; "
     "R8G8B8A8_UNORM: SAMPLED_IMAGE, TRANSFER_DST; "
@@ -84,6 +85,7 @@ constexpr FeatureBit kFeatureBits[] = {
     {VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT, "SAMPLED_IMAGE_DEPTH_COMPARISON"},
     {VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT, "DEPTH_STENCIL_ATTACHMENT"},
     {VK_FORMAT_FEATURE_2_TRANSFER_DST_BIT, "TRANSFER_DST"},
+    {VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT, "STORAGE_IMAGE"},
 };
 
 // Empty when `format` has every feature of `needed` with optimal tiling.
@@ -140,8 +142,8 @@ RequirementCheck checkRequirements(VkInstance instance, VkPhysicalDevice device,
   } formats[] = {
       {VK_FORMAT_R32G32B32A32_SFLOAT,
        VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT |
-           VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT,
-       "reflected radiance and mesh reflector cube maps"},
+           VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT | VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT,
+       "reflected radiance and mesh reflector cube maps (built as storage images)"},
       {VK_FORMAT_D32_SFLOAT,
        VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT,
        "back-face depth"},

@@ -1,0 +1,39 @@
+#pragma once
+// A mesh reflector's cube map of r(d) and grad r(d), built on the GPU from the
+// host's buffers (shaders/host/host_cube_build.comp) into a command buffer the
+// host submits, and the CPU check that the mesh is star-shaped around O at a
+// coarse set of directions (its CPU copy, no ray-tracing library). Internal
+// to reflection/api.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "reflection/api/api_state.h"
+
+namespace spec::reflection::api {
+
+// Throws ApiError NOT_STAR_SHAPED naming the first direction (of 6 x 8 x 8,
+// texel centres of an 8-texel cube) whose ray from `origin` misses the mesh or
+// meets it twice; INVALID_ARGUMENT for missing or out-of-range CPU data.
+// Returns the largest distance from `origin` to a vertex.
+float checkStarShaped(const SpecularReflectorShapeDesc& desc, const SpecularMeshDesc& mesh,
+                      const glm::vec3& origin);
+
+// For each of the 16 x 16 tiles of each cube face, the triangles whose cone of
+// directions from `origin` may meet the tile's (conservative): the tile
+// offsets (6 * 256 + 1), then the triangle numbers. `indices` relative to the
+// first vertex, as the CPU copy of SpecularReflectorShapeDesc.
+std::vector<uint32_t> binTriangles(const float* positions, const uint32_t* indices,
+                                   uint32_t indexCount, const glm::vec3& origin);
+
+// Creates the cube (RGBA32F, STORAGE + SAMPLED) and its sampler and records
+// its build into `cmd` (with the bins of binTriangles), leaving it in SHADER_READ_ONLY_OPTIMAL for the
+// solver's COMPUTE_SHADER sampled reads. What the build uses goes to
+// context.pendingReleases.
+void recordCubeBuild(SpecularContext_T& context, VkCommandBuffer cmd, const SpecularMesh_T& mesh,
+                     const glm::vec3& origin, uint32_t faceSize, const std::vector<uint32_t>& bins,
+                     GpuReflectorCubeMap& cube);
+
+}  // namespace spec::reflection::api
