@@ -28,31 +28,11 @@ constexpr uint32_t kSphere = 2;
 class ApiFrameTest : public spec::testing::GpuTest {};
 
 image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance) {
-  image::Mask mask{kSize, kSize, std::vector<uint8_t>(ids.size(), 0)};
-  for (size_t i = 0; i < ids.size(); ++i) mask.values[i] = ids[i] == instance + 1;
-  return mask;
-}
-
-image::Mask both(const image::Mask& a, const image::Mask& b) {
-  image::Mask m = a;
-  for (size_t i = 0; i < m.values.size(); ++i) m.values[i] = a.values[i] && b.values[i];
-  return m;
-}
-
-image::CompareResult compareOn(const image::ImageRGBA& a, const image::ImageRGBA& b,
-                               const image::Mask& mask) {
-  image::CompareOptions options;
-  options.mask = &mask;
-  return image::compareImages(a, b, options);
+  return api_test::idMask(ids, instance, kSize);
 }
 
 reference::ReferenceResult referenceOf(const scene::Scene& scene, const scene::Camera& camera) {
-  reference::ReferenceOptions options;
-  options.width = options.height = kSize;
-  options.threads = 2;
-  options.progress = false;
-  options.instanceIds = true;
-  return reference::renderReference(scene, camera, options);
+  return api_test::referenceOf(scene, camera, kSize);
 }
 
 glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
@@ -127,6 +107,33 @@ TEST_F(ApiFrameTest, MovingObjectAndReflectorMatchTheReferenceOfEachFrame) {
     EXPECT_LT(movedError.meanAbsError, 0.5 * staleError.meanAbsError) << "frame " << f;
   }
   destroyTestHost(device(), host);
+}
+
+// The same context, then a larger frame in the same slot: the slot's images
+// are recreated for the new extent (a render area beyond them would be
+// invalid), and the picture equals that of a context that never saw the
+// smaller size.
+TEST_F(ApiFrameTest, ResizingRecreatesTheSlotImages) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  constexpr uint32_t kSmall = 96;
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSmall);
+  renderFrame(ctx(), commandPool(), host, t.camera);
+  render::Renderer larger = render::createRenderer(ctx(), commandPool(), *host.gpuScene, kSize, kSize,
+                                                   host.renderer->options);
+  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+    host::recordRenderHost(cmd, host.host, larger, t.camera, targets, 0);
+  };
+  const render::RenderedFrame resized =
+      render::renderToImage(ctx(), commandPool(), larger, t.camera, {&hook, 1});
+  render::destroyRenderer(device(), larger);
+  destroyTestHost(device(), host);
+
+  TestHost fresh = createTestHost(ctx(), commandPool(), t.scene, kSize);
+  const Frame expected = renderFrame(ctx(), commandPool(), fresh, t.camera);
+  destroyTestHost(device(), fresh);
+  const image::Mask mirror = idMask(expected.instanceIds, kMirror);
+  EXPECT_GT(mirror.values.size(), 0u);
+  EXPECT_EQ(compareOn(resized.image, expected.image, mirror).maxError, 0.0);
 }
 
 // Two frames recorded into two slots and submitted back to back before either

@@ -26,16 +26,7 @@ constexpr uint32_t kBody = 1;  // teapotScene: floor, body, spout, handle, knob,
 class ApiMeshReflectorTest : public spec::testing::GpuTest {};
 
 image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance) {
-  image::Mask mask{kSize, kSize, std::vector<uint8_t>(ids.size(), 0)};
-  for (size_t i = 0; i < ids.size(); ++i) mask.values[i] = ids[i] == instance + 1;
-  return mask;
-}
-
-image::CompareResult compareOn(const image::ImageRGBA& a, const image::ImageRGBA& b,
-                               const image::Mask& mask) {
-  image::CompareOptions options;
-  options.mask = &mask;
-  return image::compareImages(a, b, options);
+  return api_test::idMask(ids, instance, kSize);
 }
 
 TEST_F(ApiMeshReflectorTest, TeapotMatchesTheBuiltInPathAndFollowsItsOwnMotion) {
@@ -62,16 +53,8 @@ TEST_F(ApiMeshReflectorTest, TeapotMatchesTheBuiltInPathAndFollowsItsOwnMotion) 
   for (uint32_t part = kBody; part <= kBody + 3; ++part)
     moveInstance(ctx(), commandPool(), host, part, motion * host.scene.instances[part].transform);
   const Frame moved = renderFrame(ctx(), commandPool(), host, t.camera);
-  reference::ReferenceOptions referenceOptions;
-  referenceOptions.width = referenceOptions.height = kSize;
-  referenceOptions.threads = 2;
-  referenceOptions.progress = false;
-  referenceOptions.instanceIds = true;
-  const reference::ReferenceResult expected =
-      reference::renderReference(host.scene, t.camera, referenceOptions);
-  image::Mask mask = idMask(moved.instanceIds, kBody);
-  const image::Mask expectedMask = idMask(expected.instanceIds, kBody);
-  for (size_t i = 0; i < mask.values.size(); ++i) mask.values[i] &= expectedMask.values[i];
+  const reference::ReferenceResult expected = referenceOf(host.scene, t.camera, kSize);
+  const image::Mask mask = both(idMask(moved.instanceIds, kBody), idMask(expected.instanceIds, kBody));
   const image::CompareResult error = compareOn(moved.image, expected.image, mask);
   const image::CompareResult stale = compareOn(still.image, expected.image, mask);
   std::printf("moved teapot vs its reference: mean %.4f (the unmoved picture: %.4f) over %llu\n",
@@ -118,16 +101,7 @@ TEST_F(ApiMeshReflectorTest, ADestroyedShapeOutlivesTheFramesThatUseIt) {
 }
 
 TEST_F(ApiMeshReflectorTest, AMeshThatIsNotStarShapedIsRefused) {
-  SpecularContextDesc d{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc)};
-  d.headerVersion = SPECULAR_HEADER_VERSION;
-  d.instance = ctx().instance;
-  d.physicalDevice = ctx().physicalDevice;
-  d.device = ctx().device;
-  d.queueFamilyIndex = ctx().queueFamily;
-  d.getInstanceProcAddr = vkGetInstanceProcAddr;
-  d.getDeviceProcAddr = vkGetDeviceProcAddr;
-  d.framesInFlight = 1;
-  d.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  const SpecularContextDesc d = testContextDesc(ctx());
   SpecularContext context = nullptr;
   ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
 

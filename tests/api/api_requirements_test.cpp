@@ -9,6 +9,7 @@
 
 #include "engine/gpu/buffer.h"
 #include "specular/reflections.h"
+#include "tests/api/api_test_host.h"
 #include "tests/support/gpu_test.h"
 
 namespace spec::api_test {
@@ -25,15 +26,7 @@ class ApiBoundaryTest : public spec::testing::GpuTest {
   }
 
   SpecularContextDesc contextDesc() {
-    SpecularContextDesc d{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc)};
-    d.headerVersion = SPECULAR_HEADER_VERSION;
-    d.instance = ctx().instance;
-    d.physicalDevice = ctx().physicalDevice;
-    d.device = ctx().device;
-    d.queueFamilyIndex = ctx().queueFamily;
-    d.getInstanceProcAddr = vkGetInstanceProcAddr;
-    d.getDeviceProcAddr = vkGetDeviceProcAddr;
-    d.framesInFlight = 2;
+    SpecularContextDesc d = testContextDesc(ctx(), 2);
     d.colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
     d.log = [](SpecularLogLevel, const char* message, void* user) {
       static_cast<std::vector<std::string>*>(user)->push_back(message);

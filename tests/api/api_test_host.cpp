@@ -57,4 +57,48 @@ Frame renderFrame(const gpu::Context& ctx, VkCommandPool pool, TestHost& t,
   return {std::move(rendered.image), std::move(rendered.instanceIds)};
 }
 
+image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance, uint32_t size) {
+  image::Mask mask{size, size, std::vector<uint8_t>(ids.size(), 0)};
+  for (size_t i = 0; i < ids.size(); ++i) mask.values[i] = ids[i] == instance + 1;
+  return mask;
+}
+
+image::Mask both(const image::Mask& a, const image::Mask& b) {
+  image::Mask m = a;
+  for (size_t i = 0; i < m.values.size(); ++i) m.values[i] = a.values[i] && b.values[i];
+  return m;
+}
+
+image::CompareResult compareOn(const image::ImageRGBA& a, const image::ImageRGBA& b,
+                               const image::Mask& mask) {
+  image::CompareOptions options;
+  options.mask = &mask;
+  return image::compareImages(a, b, options);
+}
+
+reference::ReferenceResult referenceOf(const scene::Scene& scene, const scene::Camera& camera,
+                                       uint32_t size) {
+  reference::ReferenceOptions options;
+  options.width = options.height = size;
+  options.threads = 2;
+  options.progress = false;
+  options.instanceIds = true;
+  return reference::renderReference(scene, camera, options);
+}
+
+SpecularContextDesc testContextDesc(const gpu::Context& ctx, uint32_t framesInFlight) {
+  SpecularContextDesc d{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc)};
+  d.headerVersion = SPECULAR_HEADER_VERSION;
+  d.instance = ctx.instance;
+  d.physicalDevice = ctx.physicalDevice;
+  d.device = ctx.device;
+  d.queueFamilyIndex = ctx.queueFamily;
+  d.getInstanceProcAddr = vkGetInstanceProcAddr;
+  d.getDeviceProcAddr = vkGetDeviceProcAddr;
+  d.framesInFlight = framesInFlight;
+  d.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+  d.maskSource = SPECULAR_MASK_SOURCE_ID_IMAGE;
+  return d;
+}
+
 }  // namespace spec::api_test

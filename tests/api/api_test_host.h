@@ -7,10 +7,12 @@
 #include <memory>
 
 #include "engine/gpu/context.h"
+#include "engine/image/compare.h"
 #include "engine/image/image.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/renderer.h"
 #include "engine/scene/scene.h"
+#include "reflection/reference/reference_renderer.h"
 #include "samples/host/render_host.h"
 
 namespace spec::api_test {
@@ -41,5 +43,18 @@ struct Frame {
 // One frame (shadow, forward, the module in slot `frameSlot`), read back.
 Frame renderFrame(const gpu::Context& ctx, VkCommandPool pool, TestHost& host,
                   const scene::Camera& camera, uint32_t frameSlot = 0);
+
+// Pixels whose instance id (index + 1) is `instance`; size x size.
+image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance, uint32_t size);
+// The pixels set in both.
+image::Mask both(const image::Mask& a, const image::Mask& b);
+// compareImages over `mask`.
+image::CompareResult compareOn(const image::ImageRGBA& a, const image::ImageRGBA& b,
+                               const image::Mask& mask);
+// The Embree reference at size x size with instance ids, on 2 threads.
+reference::ReferenceResult referenceOf(const scene::Scene& scene, const scene::Camera& camera,
+                                       uint32_t size);
+// A context description on the test's device (colour RGBA32F, ids as mask).
+SpecularContextDesc testContextDesc(const gpu::Context& ctx, uint32_t framesInFlight = 1);
 
 }  // namespace spec::api_test
