@@ -32,10 +32,13 @@ constexpr uint32_t kSize = 160;
 // lavapipe shows between SIMD widths. What remains is the method's own error:
 // reflected edges are chords between reflected vertices (paper 4.5) and the
 // reflected shadows come from shadow maps, not shadow rays. Frame 59 is ten
-// times the others: rows of white streaks in the reflected floor along the
-// mirror's rim (seen at 480x480 from about frame 48 on), which the tool's
-// built-in exact path (specular render) shows on the same frame too (frame 58
-// written as glTF): a limit of the module's method there, not of this host.
+// times the others: rows of white streaks along the mirror's rim (from about
+// frame 48 on), where the module's composite adds the reflection twice: it
+// draws the reflector with no culling and additive blending, so a back face
+// rasterized before the front face in front of it adds too (the depth test
+// stops only later, farther fragments). The tool's built-in path shows the
+// same streaks on frame 58. With back faces culled in the composite, frame 59
+// measured 0.00087 and the others did not change: tighten its bound then.
 struct KeptFrameBound {
   uint32_t frame;
   double maxMeanAbsError;
