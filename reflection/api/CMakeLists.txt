@@ -1,6 +1,6 @@
 # The public host API (include/specular/reflections.h): the module recorded
 # into a host engine's own Vulkan frame, on its device, with its geometry,
-# targets, lights and shadow maps. Nothing here includes engine/render, and
+# targets, lights and shadow maps. Nothing here includes the renderer, and
 # nothing needs Embree (mesh reflectors' cube maps are built on the GPU).
 add_library(specular_reflections
   api_context.cpp

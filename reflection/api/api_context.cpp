@@ -116,7 +116,7 @@ void createStandIns(SpecularContext_T& c) {
   point.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   point.maxLod = 0.0f;
   c.pointSampler = gpu::createSampler(c.gpu.device, point);
-  gpu::SamplerDesc shadow;  // as engine/render's forward pass samples its shadow maps
+  gpu::SamplerDesc shadow;  // as the project's forward pass samples its shadow maps
   shadow.filter = VK_FILTER_LINEAR;
   shadow.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   shadow.compare = true;
