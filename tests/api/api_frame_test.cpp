@@ -3,12 +3,14 @@
 // against the Embree reference of each frame, two frames in flight, and a
 // colour target in another format with the mask from the host's depth.
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "engine/gpu/barriers.h"
+#include "engine/gpu/buffer.h"
 #include "engine/gpu/commands.h"
 #include "engine/image/compare.h"
 #include "engine/render/frame_readback.h"
@@ -66,6 +68,56 @@ TEST_F(ApiFrameTest, MatchesTheBuiltInExactPath) {
   EXPECT_LT(same.shareOverThreshold, 0.01);
   // And the reflection is really there: without it the mirror is far darker.
   EXPECT_GT(unreflected.meanAbsError, 0.05);
+}
+
+// The solver's answers copied out by specularCmdCopySolverResults follow the
+// documented numbering (instance after instance, mesh order) and agree with
+// the built-in path's, P in world space.
+TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheBuiltInPath) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  reflection::ReflectionRenderOptions options;
+  options.width = options.height = kSize;
+  options.reflectors = t.reflectors;
+  const reflection::ReflectionFrame builtIn =
+      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
+  ASSERT_EQ(builtIn.solves.size(), 1u);
+  const std::vector<gpu_shared::SolverResult>& expected = builtIn.solves[0].results;
+
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
+  gpu::Buffer copy = gpu::createBuffer(ctx(), expected.size() * sizeof(gpu_shared::SolverResult), 0,
+                                       gpu::MemoryDomain::Readback);
+  VkDeviceSize written = 0;
+  SpecularResult result = SPECULAR_ERROR_INTERNAL;
+  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+    host::recordRenderHost(cmd, host.host, *host.renderer, t.camera, targets, 0);
+    result = specularCmdCopySolverResults(host.host.context, cmd, 0, 0, copy.buffer, 0, &written);
+    gpu::bufferBarrier(cmd, copy.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  };
+  render::renderToImage(ctx(), commandPool(), *host.renderer, t.camera, {&hook, 1});
+  ASSERT_EQ(result, SPECULAR_SUCCESS);
+  ASSERT_EQ(written, expected.size() * sizeof(gpu_shared::SolverResult));
+  gpu::invalidateBuffer(device(), copy);
+  const auto* got = static_cast<const gpu_shared::SolverResult*>(copy.mapped);
+  size_t sameStatus = 0, converged = 0;
+  float worst = 0.0f;
+  for (size_t i = 0; i < expected.size(); ++i) {
+    sameStatus += got[i].status == expected[i].status;
+    if (got[i].status != SPEC_SOLVER_CONVERGED || expected[i].status != SPEC_SOLVER_CONVERGED) continue;
+    ++converged;
+    worst = std::max(worst, glm::length(glm::vec3(got[i].pointLength) - glm::vec3(expected[i].pointLength)));
+  }
+  std::printf("results: %zu of %zu same status, %zu converged, worst |dP| %.2e\n", sameStatus,
+              expected.size(), converged, double(worst));
+  EXPECT_GE(double(sameStatus), 0.999 * double(expected.size()));
+  EXPECT_GT(converged, expected.size() / 4);
+  // The same kernel from positions transformed on the GPU instead of the CPU
+  // (float rounding): the iteration may stop elsewhere within its 0.25 px
+  // tolerance, which is about 5 mm at this 4 m distance and 128 px over 40
+  // degrees. Measured: 1.9e-4.
+  EXPECT_LT(worst, 2e-3f);
+  gpu::destroyBuffer(device(), copy);
+  destroyTestHost(device(), host);
 }
 
 // Frame 0 as built; frame 1: the touching sphere moved to the mirror's other
