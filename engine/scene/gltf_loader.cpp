@@ -1,6 +1,9 @@
 #include "engine/scene/gltf_loader.h"
 
+#include <cmath>
+#include <exception>
 #include <map>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -8,6 +11,7 @@
 #include "engine/scene/gltf/accessor.h"
 #include "engine/scene/gltf/convert.h"
 #include "engine/scene/gltf/file.h"
+#include "engine/scene/gltf/limits.h"
 #include "engine/scene/gltf/primitive.h"
 
 namespace spec::scene {
@@ -20,14 +24,14 @@ using namespace gltf;
 // mesh primitive and material once however many nodes use it.
 class SceneBuilder {
  public:
-  SceneBuilder(const tinygltf::Model& model, const std::string& path)
-      : model_(model), path_(path), reader_(model, path), visited_(model.nodes.size(), false) {}
+  SceneBuilder(const tinygltf::Model& model, const std::string& path, uint64_t fileBytes)
+      : model_(model), path_(path), reader_(model, path, fileBytes), visited_(model.nodes.size(), false) {}
 
   Scene build() {
     for (const std::string& extension : model_.extensionsRequired)
       if (extension != "KHR_lights_punctual")
-        fail(path_, "requires extension " + extension + ", which is not supported");
-    for (int root : rootNodes()) visit(root, glm::mat4(1.0f), "scene");
+        fail(path_, "requires extension " + clipped(extension) + ", which is not supported");
+    for (int root : rootNodes()) visitTree(root);
     return std::move(scene_);
   }
 
@@ -51,7 +55,29 @@ class SceneBuilder {
     return model_.scenes[size_t(scene)].nodes;
   }
 
-  void visit(int index, const glm::mat4& parent, const std::string& referrer) {
+  // Depth first with children in order, as a recursive walk would go, but on
+  // an explicit stack: a chain of 20,000 nodes must not overflow the call stack.
+  void visitTree(int root) {
+    struct Pending {
+      int node;
+      int parent;  // -1: the scene
+      glm::mat4 parentWorld;
+    };
+    std::vector<Pending> pending{{root, -1, glm::mat4(1.0f)}};
+    while (!pending.empty()) {
+      const Pending next = pending.back();
+      pending.pop_back();
+      const std::string referrer =
+          next.parent < 0 ? "scene" : describe("node", size_t(next.parent), model_.nodes[size_t(next.parent)].name);
+      const glm::mat4 world = visit(next.node, next.parentWorld, referrer);
+      const std::vector<int>& children = model_.nodes[size_t(next.node)].children;
+      for (auto child = children.rbegin(); child != children.rend(); ++child)
+        pending.push_back({*child, next.node, world});
+    }
+  }
+
+  // Adds one node's instances, camera and light; returns its world transform.
+  glm::mat4 visit(int index, const glm::mat4& parent, const std::string& referrer) {
     if (index < 0 || size_t(index) >= model_.nodes.size())
       fail(path_, referrer + ": node " + std::to_string(index) + " is out of range (the file has " +
                       std::to_string(model_.nodes.size()) + " nodes)");
@@ -61,6 +87,10 @@ class SceneBuilder {
       fail(path_, where + ": reached twice (the node hierarchy must be a tree)");
     visited_[size_t(index)] = true;
     const glm::mat4 world = parent * localTransform(node, path_, where);
+    // Each local transform is finite, but a product of large scales can overflow float.
+    for (int column = 0; column < 4; ++column)
+      for (int row = 0; row < 4; ++row)
+        if (!std::isfinite(world[column][row])) fail(path_, where + ": world transform is not finite");
 
     if (node.mesh >= 0) addMeshInstances(node, world, where);
     if (node.camera >= 0) {
@@ -74,7 +104,7 @@ class SceneBuilder {
       if (converted.name.empty()) converted.name = node.name;
       scene_.lights.push_back(converted);
     }
-    for (int child : node.children) visit(child, world, where);
+    return world;
   }
 
   void addMeshInstances(const tinygltf::Node& node, const glm::mat4& world, const std::string& where) {
@@ -134,8 +164,17 @@ class SceneBuilder {
 }  // namespace
 
 Scene loadGltf(const std::string& path) {
-  const tinygltf::Model model = readModel(path);
-  return SceneBuilder(model, path).build();
+  try {
+    const LoadedModel file = readModel(path);
+    return SceneBuilder(file.model, path, file.fileBytes).build();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    // The limits are meant to stop this first; should one not, the message still names the file.
+    fail(path, "ran out of memory while loading");
+  } catch (const std::exception& e) {
+    fail(path, "failed while loading: " + clipped(e.what()));
+  }
 }
 
 }  // namespace spec::scene

@@ -8,19 +8,21 @@
 namespace spec::scene {
 
 void computeVertexNormals(Mesh& mesh) {
-  std::vector<glm::vec3> sums(mesh.vertices.size(), glm::vec3(0.0f));
+  // In double: the cross products of finite float positions (up to 3.4e38)
+  // overflow float, but not double, so every normal comes out finite and unit.
+  std::vector<glm::dvec3> sums(mesh.vertices.size(), glm::dvec3(0.0));
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-    const glm::vec3 weighted =
-        glm::cross(mesh.vertices[b].position - mesh.vertices[a].position,
-                   mesh.vertices[c].position - mesh.vertices[a].position);
+    const glm::dvec3 pa(mesh.vertices[a].position);
+    const glm::dvec3 weighted =
+        glm::cross(glm::dvec3(mesh.vertices[b].position) - pa, glm::dvec3(mesh.vertices[c].position) - pa);
     sums[a] += weighted;
     sums[b] += weighted;
     sums[c] += weighted;
   }
   for (size_t i = 0; i < sums.size(); ++i) {
-    const float length = glm::length(sums[i]);
-    mesh.vertices[i].normal = length > 0.0f ? sums[i] / length : glm::vec3(0.0f, 1.0f, 0.0f);
+    const double length = glm::length(sums[i]);
+    mesh.vertices[i].normal = length > 0.0 ? glm::vec3(sums[i] / length) : glm::vec3(0.0f, 1.0f, 0.0f);
   }
 }
 

@@ -5,38 +5,17 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/base/error.h"
-#include "engine/scene/gltf_loader.h"
-#include "tests/scene/gltf_test_files.h"
+#include "tests/scene/gltf_error_checks.h"
 
 namespace spec::scene {
 namespace {
 
+using checks::expectLoadError;
 using checks::kFloat;
 using checks::kUnsignedShort;
 using checks::TestGltf;
+using checks::triangle;
 using nlohmann::json;
-
-void expectLoadError(const std::string& path, const std::string& problem) {
-  try {
-    loadGltf(path);
-    ADD_FAILURE() << path << " loaded without an error; expected: " << problem;
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(problem), std::string::npos) << "message: " << message << "\nexpected: " << problem;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
-}
-
-// One triangle with indices; the tests break one part of it.
-TestGltf triangle() {
-  TestGltf file;
-  const int position = file.positions(checks::upTriangle());
-  const int indices = file.accessor(std::vector<uint16_t>{0, 1, 2}, "SCALAR", kUnsignedShort, 3);
-  file.node({{"mesh", file.mesh({{"attributes", {{"POSITION", position}}}, {"indices", indices}})}});
-  return file;
-}
 
 TEST(GltfErrors, MissingFile) {
   const std::string path = (checks::testFolder() / "absent.gltf").string();
@@ -119,8 +98,8 @@ TEST(GltfErrors, AccessorIndexOutOfRange) {
 TEST(GltfErrors, BufferViewIndexOutOfRange) {
   TestGltf file = triangle();
   file.json["accessors"][1]["bufferView"] = 7;
-  // tinygltf catches this one itself.
-  expectLoadError(file.writeEmbedded("view_index.gltf"), "accessor[1] invalid bufferView");
+  expectLoadError(file.writeEmbedded("view_index.gltf"),
+                  "accessor 1: bufferView 7 is out of range (the file has 2 bufferViews)");
 }
 
 TEST(GltfErrors, IndexValueOutOfRange) {
@@ -175,7 +154,7 @@ TEST(GltfErrors, BadReflectorShape) {
                   "node 0: reflector shape \"cube\" is not \"sphere\", \"ellipsoid\" or \"mesh\"");
   file.json["nodes"][0]["extras"] = {{"reflector", {{"center", {1, 2}}}}};
   expectLoadError(file.writeEmbedded("center.gltf"),
-                  "node 0: reflector center [1,2] is not an array of 3 finite numbers");
+                  "node 0: reflector center [1,2] is not an array of 3 finite 32-bit floats");
 }
 
 TEST(GltfErrors, CameraIndexOutOfRange) {

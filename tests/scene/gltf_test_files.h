@@ -103,6 +103,11 @@ struct TestGltf {
 
   std::string writeGlb(const std::string& name) {
     json["buffers"] = {{{"byteLength", bin.size()}}};
+    return writeGlbAsIs(name, json, bin);
+  }
+
+  // A GLB of `json` and `bin` exactly as given (buffers included), for files that break the rules.
+  static std::string writeGlbAsIs(const std::string& name, const nlohmann::json& json, const std::vector<uint8_t>& bin) {
     std::string text = json.dump();
     while (text.size() % 4) text += ' ';
     std::vector<uint8_t> body = bin;

@@ -58,11 +58,24 @@ const tinygltf::Accessor& AccessorReader::accessorAt(int accessor, const std::st
 }
 
 AccessorReader::Elements AccessorReader::locate(int index, const tinygltf::Accessor& accessor,
-                                                const std::string& semantic, size_t elementSize) const {
+                                                const std::string& semantic, size_t elementSize,
+                                                size_t decodedSize) {
   Elements elements;
   elements.count = accessor.count;
   elements.componentType = accessor.componentType;
   elements.stride = elementSize;
+  // count is at most kMaxFileBytes (checked in the JSON) and sizes are small: no overflow.
+  const uint64_t bytes = uint64_t(accessor.count) * decodedSize;
+  const std::string size = std::to_string(accessor.count) + " elements of " + std::to_string(decodedSize) +
+                           " bytes (" + std::to_string(bytes) + " bytes)";
+  if (accessor.bufferView < 0 && bytes > fileBytes_)
+    fail(index, semantic, size + " without a bufferView would expand past the file's own " +
+                              std::to_string(fileBytes_) + " bytes");
+  if (bytes > decodedBudget_ - decodedBytes_)
+    fail(index, semantic, size + " would take the scene past the loader's limit of " +
+                              std::to_string(decodedBudget_) + " bytes of accessor data (" +
+                              std::to_string(decodedBytes_) + " read before)");
+  decodedBytes_ += bytes;
   if (accessor.bufferView < 0) return elements;  // glTF: no buffer view means zeros
   if (size_t(accessor.bufferView) >= model_.bufferViews.size())
     fail(index, semantic, "bufferView " + std::to_string(accessor.bufferView) +
@@ -102,12 +115,12 @@ AccessorReader::Elements AccessorReader::locate(int index, const tinygltf::Acces
   return elements;
 }
 
-std::vector<glm::vec3> AccessorReader::readVec3(int index, const std::string& semantic) const {
+std::vector<glm::vec3> AccessorReader::readVec3(int index, const std::string& semantic) {
   const tinygltf::Accessor& accessor = accessorAt(index, semantic);
   if (accessor.type != TINYGLTF_TYPE_VEC3 || accessor.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
     fail(index, semantic, std::string("has ") + typeName(accessor.type) + " of " +
                               componentName(accessor.componentType) + ", expected VEC3 of FLOAT");
-  const Elements e = locate(index, accessor, semantic, 3 * sizeof(float));
+  const Elements e = locate(index, accessor, semantic, 3 * sizeof(float), sizeof(glm::vec3));
   std::vector<glm::vec3> values(e.count, glm::vec3(0.0f));
   if (e.data)
     for (size_t i = 0; i < e.count; ++i) {
@@ -117,7 +130,7 @@ std::vector<glm::vec3> AccessorReader::readVec3(int index, const std::string& se
   return values;
 }
 
-std::vector<glm::vec2> AccessorReader::readTexcoord(int index, const std::string& semantic) const {
+std::vector<glm::vec2> AccessorReader::readTexcoord(int index, const std::string& semantic) {
   const tinygltf::Accessor& accessor = accessorAt(index, semantic);
   const int c = accessor.componentType;
   const bool integer = c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
@@ -129,7 +142,7 @@ std::vector<glm::vec2> AccessorReader::readTexcoord(int index, const std::string
   const size_t componentSize = c == TINYGLTF_COMPONENT_TYPE_FLOAT            ? 4
                                : c == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 2
                                                                              : 1;
-  const Elements e = locate(index, accessor, semantic, 2 * componentSize);
+  const Elements e = locate(index, accessor, semantic, 2 * componentSize, sizeof(glm::vec2));
   std::vector<glm::vec2> values(e.count, glm::vec2(0.0f));
   if (!e.data) return values;
   for (size_t i = 0; i < e.count; ++i) {
@@ -144,7 +157,7 @@ std::vector<glm::vec2> AccessorReader::readTexcoord(int index, const std::string
   return values;
 }
 
-std::vector<uint32_t> AccessorReader::readIndices(int index) const {
+std::vector<uint32_t> AccessorReader::readIndices(int index) {
   const std::string semantic = "indices";
   const tinygltf::Accessor& accessor = accessorAt(index, semantic);
   const int c = accessor.componentType;
@@ -155,7 +168,7 @@ std::vector<uint32_t> AccessorReader::readIndices(int index) const {
   if (accessor.type != TINYGLTF_TYPE_SCALAR || size == 0)
     fail(index, semantic, std::string("has ") + typeName(accessor.type) + " of " + componentName(c) +
                               ", expected SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-  const Elements e = locate(index, accessor, semantic, size);
+  const Elements e = locate(index, accessor, semantic, size, sizeof(uint32_t));
   std::vector<uint32_t> values(e.count, 0u);
   if (!e.data) return values;
   for (size_t i = 0; i < e.count; ++i) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "engine/base/error.h"
+#include "engine/scene/gltf/limits.h"
 
 namespace spec::scene::gltf {
 
@@ -16,9 +18,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool finite(const std::vector<double>& values) {
+// Finite once converted to float: casting a larger double to float is undefined.
+bool fitsFloat(double value) { return std::isfinite(value) && std::fabs(value) <= std::numeric_limits<float>::max(); }
+
+bool fitFloat(const std::vector<double>& values) {
   for (double v : values)
-    if (!std::isfinite(v)) return false;
+    if (!fitsFloat(v)) return false;
   return true;
 }
 
@@ -29,7 +34,7 @@ void requireSize(const std::vector<double>& values, size_t size, const char* pro
   if (values.size() != size)
     fail(path, where + ": " + property + " has " + std::to_string(values.size()) + " values, expected " +
                    std::to_string(size));
-  if (!finite(values)) fail(path, where + ": " + property + " is not finite");
+  if (!fitFloat(values)) fail(path, where + ": " + property + " is not finite as a 32-bit float");
 }
 
 void requireUnitRange(double value, const char* property, const std::string& path, const std::string& where) {
@@ -41,7 +46,7 @@ void requireUnitRange(double value, const char* property, const std::string& pat
 
 std::string describe(const char* kind, size_t index, const std::string& name) {
   std::string text = std::string(kind) + " " + std::to_string(index);
-  if (!name.empty()) text += " \"" + name + "\"";
+  if (!name.empty()) text += " \"" + clipped(name) + "\"";
   return text;
 }
 
@@ -163,16 +168,17 @@ std::optional<Camera> convertCamera(const tinygltf::Model& model, int camera, co
   const tinygltf::PerspectiveCamera& p = c.perspective;
   if (!(p.yfov > 0.0 && p.yfov < kPi))
     fail(path, cameraName + ": yfov " + std::to_string(p.yfov) + " is not in (0, pi) radians");
-  if (!(p.znear > 0.0) || !std::isfinite(p.znear))
-    fail(path, cameraName + ": znear " + std::to_string(p.znear) + " is not positive");
-  if (!(p.zfar == 0.0 || p.zfar > p.znear) || std::isnan(p.zfar))
-    fail(path, cameraName + ": zfar " + std::to_string(p.zfar) + " is not beyond znear");
+  if (!(p.znear > 0.0) || !fitsFloat(p.znear))
+    fail(path, cameraName + ": znear " + std::to_string(p.znear) + " is not a positive 32-bit float");
+  if (!(p.zfar == 0.0 || p.zfar > p.znear) || !fitsFloat(p.zfar))
+    fail(path, cameraName + ": zfar " + std::to_string(p.zfar) + " is not a 32-bit float beyond znear");
   Camera out;
   out.name = c.name;
   out.yfovDegrees = float(p.yfov * 180.0 / kPi);
   out.znear = float(p.znear);
   // An infinite far plane (zfar absent) becomes a far one: our projection is finite.
-  out.zfar = p.zfar > 0.0 && std::isfinite(p.zfar) ? float(p.zfar) : std::max(1.0e4f, out.znear * 1.0e5f);
+  out.zfar = p.zfar > 0.0 ? float(p.zfar) : std::max(1.0e4f, out.znear * 1.0e5f);
+  if (!std::isfinite(out.zfar)) fail(path, cameraName + ": znear " + std::to_string(p.znear) + " is too large");
   const glm::vec3 eye(world[3]);
   const glm::vec3 forward(world * glm::vec4(0, 0, -1, 0));
   const glm::vec3 up(world * glm::vec4(0, 1, 0, 0));
@@ -209,15 +215,15 @@ Light convertLight(const tinygltf::Model& model, int light, const glm::mat4& wor
   } else if (l.type == "spot") {
     out.type = LightType::Spot;
   } else {
-    fail(path, lightName + ": type \"" + l.type + "\" is not point, directional or spot");
+    fail(path, lightName + ": type \"" + clipped(l.type) + "\" is not point, directional or spot");
   }
   requireSize(l.color, 3, "color", path, lightName);
   if (!l.color.empty()) out.color = glm::vec3(float(l.color[0]), float(l.color[1]), float(l.color[2]));
   if (!(out.color.r >= 0 && out.color.g >= 0 && out.color.b >= 0)) fail(path, lightName + ": color is negative");
-  if (!(l.intensity >= 0.0) || !std::isfinite(l.intensity))
-    fail(path, lightName + ": intensity " + std::to_string(l.intensity) + " is not a non-negative number");
-  if (!(l.range >= 0.0) || !std::isfinite(l.range))
-    fail(path, lightName + ": range " + std::to_string(l.range) + " is not a non-negative number");
+  if (!(l.intensity >= 0.0) || !fitsFloat(l.intensity))
+    fail(path, lightName + ": intensity " + std::to_string(l.intensity) + " is not a non-negative 32-bit float");
+  if (!(l.range >= 0.0) || !fitsFloat(l.range))
+    fail(path, lightName + ": range " + std::to_string(l.range) + " is not a non-negative 32-bit float");
   out.intensity = float(l.intensity);
   out.range = float(l.range);
   if (out.type == LightType::Spot) {
@@ -254,7 +260,7 @@ std::optional<Reflector> reflectorFromExtras(const std::string& extrasJson, cons
     } else if (name == "mesh") {
       out.shape = ReflectorShape::Mesh;
     } else {
-      fail(path, where + ": reflector shape " + (shape.is_string() ? "\"" + name + "\"" : shape.dump()) +
+      fail(path, where + ": reflector shape " + clipped(shape.is_string() ? "\"" + name + "\"" : shape.dump()) +
                      " is not \"sphere\", \"ellipsoid\" or \"mesh\"");
     }
   }
@@ -263,10 +269,10 @@ std::optional<Reflector> reflectorFromExtras(const std::string& extrasJson, cons
     glm::vec3 center(0.0f);
     bool valid = c.is_array() && c.size() == 3;
     for (size_t i = 0; valid && i < 3; ++i) {
-      valid = c[i].is_number() && std::isfinite(c[i].get<double>());
+      valid = c[i].is_number() && fitsFloat(c[i].get<double>());
       if (valid) center[int(i)] = float(c[i].get<double>());
     }
-    if (!valid) fail(path, where + ": reflector center " + c.dump() + " is not an array of 3 finite numbers");
+    if (!valid) fail(path, where + ": reflector center " + clipped(c.dump()) + " is not an array of 3 finite 32-bit floats");
     out.center = center;
   }
   return out;

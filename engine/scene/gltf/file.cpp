@@ -3,28 +3,22 @@
 #include <algorithm>
 #include <cctype>
 #include <cstring>
+#include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/base/error.h"
+#include "engine/scene/gltf/json_fields.h"
+#include "engine/scene/gltf/limits.h"
+#include "engine/scene/gltf/read_file.h"
+#include "engine/scene/gltf/tinygltf_guards.h"
 
 namespace spec::scene::gltf {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<uint8_t> readBytes(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) fail(path, "file not found");
-  if (fs::is_directory(path, ec)) fail(path, "is a directory, not a glTF file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) fail(path, "cannot be opened for reading");
-  return std::vector<uint8_t>(std::istreambuf_iterator<char>(file), {});
-}
 
 uint32_t readU32(const std::vector<uint8_t>& bytes, size_t offset) {
   uint32_t value;
@@ -62,14 +56,28 @@ std::string glbJson(const std::vector<uint8_t>& bytes, const std::string& path, 
   return std::string(reinterpret_cast<const char*>(bytes.data() + 20), jsonLength);
 }
 
+// nlohmann's parser is iterative, so it measures the depth that tinygltf's
+// recursive conversion of the same text could not survive.
 nlohmann::json parseJson(const std::string& text, const std::string& path) {
+  struct TooDeep {};
+  const auto limitDepth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    // `depth` counts the containers around the one that starts.
+    const bool starts = event == nlohmann::json::parse_event_t::object_start ||
+                        event == nlohmann::json::parse_event_t::array_start;
+    if (starts && depth >= kMaxJsonDepth) throw TooDeep{};
+    return true;
+  };
   try {
-    return nlohmann::json::parse(text);
+    return nlohmann::json::parse(text, limitDepth);
+  } catch (const TooDeep&) {
+    fail(path, "malformed glTF: JSON arrays and objects nested deeper than the loader's limit of " +
+                   std::to_string(kMaxJsonDepth) + " levels");
   } catch (const nlohmann::json::exception& e) {
-    // nlohmann's message starts with "[json.exception.parse_error.101] "; the rest is the useful part.
+    // nlohmann's message starts with "[json.exception.parse_error.101] "; the rest is the useful part,
+    // though it may quote a whole token (a data URI of megabytes).
     std::string what = e.what();
     if (const size_t bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
-    fail(path, "malformed JSON: " + what);
+    fail(path, "malformed JSON: " + clipped(what));
   }
 }
 
@@ -105,6 +113,7 @@ void checkBufferSources(const nlohmann::json& json, const std::string& path) {
     const nlohmann::json& buffer = json["buffers"][i];
     if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
     const std::string uri = buffer["uri"].get<std::string>();
+    const std::string quotedUri = "\"" + clipped(uri) + "\"";
     const bool hasLength = buffer.contains("byteLength") && buffer["byteLength"].is_number_unsigned();
     const uint64_t length = hasLength ? buffer["byteLength"].get<uint64_t>() : 0;
     const std::string name = "buffer " + std::to_string(i);
@@ -119,11 +128,12 @@ void checkBufferSources(const nlohmann::json& json, const std::string& path) {
       continue;
     }
     const fs::path file = base / percentDecode(uri);
+    if (std::optional<std::string> reason = unreadableReason(file.string()))
+      fail(path, name + ": external file " + quotedUri + (*reason == "file not found" ? " not found" : " " + *reason));
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) fail(path, name + ": external file \"" + uri + "\" not found");
     const uintmax_t size = fs::file_size(file, ec);
     if (size < length)
-      fail(path, name + ": \"" + uri + "\" has " + std::to_string(size) + " bytes, fewer than its byteLength " +
+      fail(path, name + ": " + quotedUri + " has " + std::to_string(size) + " bytes, fewer than its byteLength " +
                      std::to_string(length));
   }
 }
@@ -141,21 +151,24 @@ void checkBufferSizes(const nlohmann::json& json, const tinygltf::Model& model, 
   }
 }
 
-// tinygltf's messages may span lines and quote whole data URIs; ours are one
-// line of reasonable length.
-std::string oneLine(std::string text) {
-  for (char& c : text)
-    if (c == '\n' || c == '\r') c = ' ';
-  while (!text.empty() && text.back() == ' ') text.pop_back();
-  constexpr size_t kMaxLength = 300;
-  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
-  return text;
+// tinygltf decodes an image's data URI and then takes the address of its
+// first byte, which throws std::out_of_range when there is none.
+void checkImageSources(const nlohmann::json& json, const std::string& path) {
+  if (!json.contains("images") || !json["images"].is_array()) return;
+  for (size_t i = 0; i < json["images"].size(); ++i) {
+    const nlohmann::json& image = json["images"][i];
+    if (!image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
+    const std::string uri = image["uri"].get<std::string>();
+    const size_t comma = uri.find(',');
+    if (uri.rfind("data:", 0) == 0 && (comma == std::string::npos || base64DecodedSize(uri.substr(comma + 1)) == 0))
+      fail(path, "image " + std::to_string(i) + ": data URI holds no bytes");
+  }
 }
 
 }  // namespace
 
-tinygltf::Model readModel(const std::string& path) {
-  const std::vector<uint8_t> bytes = readBytes(path);
+LoadedModel readModel(const std::string& path) {
+  const std::vector<uint8_t> bytes = readRegularFile(path, path);
   if (bytes.empty()) fail(path, "the file is empty");
   const bool binary = isGlb(bytes);
   size_t binLength = 0;
@@ -164,21 +177,33 @@ tinygltf::Model readModel(const std::string& path) {
                        : std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
                 path);
   if (!json.is_object()) fail(path, "malformed glTF: the top-level JSON value is not an object");
+  checkJsonFields(json, path);
   checkBufferSources(json, path);
+  checkImageSources(json, path);
 
   tinygltf::TinyGLTF loader;
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);  // node extras are read as JSON
-  tinygltf::Model model;
+  TinygltfGuards guards(path);
+  guards.install(loader);
+  LoadedModel loaded;
+  loaded.fileBytes = bytes.size();
+  tinygltf::Model& model = loaded.model;
   std::string error, warning;
   const std::string base = fs::path(path).parent_path().string();
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
-                                                       unsigned(bytes.size()), base)
-                         : loader.LoadASCIIFromString(&model, &error, &warning,
-                                                      reinterpret_cast<const char*>(bytes.data()),
-                                                      unsigned(bytes.size()), base);
-  if (!ok) fail(path, oneLine(error.empty() ? "tinygltf could not load the file" : error));
+  bool ok = false;
+  try {
+    ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(), unsigned(bytes.size()), base)
+                : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
+                                             unsigned(bytes.size()), base);
+  } catch (const std::exception& e) {
+    // The checks above are meant to leave tinygltf nothing to throw on; should
+    // one be missing, the user still gets a line that names the file.
+    fail(path, "tinygltf failed on the file: " + clipped(e.what()));
+  }
+  guards.rethrowRefusal();
+  if (!ok) fail(path, clipped(error.empty() ? "tinygltf could not load the file" : error));
   checkBufferSizes(json, model, path);
-  return model;
+  return loaded;
 }
 
 }  // namespace spec::scene::gltf

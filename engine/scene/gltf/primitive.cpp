@@ -47,7 +47,7 @@ std::vector<uint32_t> toTriangleList(int mode, const std::vector<uint32_t>& in, 
 
 }  // namespace
 
-Mesh convertPrimitive(const tinygltf::Primitive& primitive, const AccessorReader& reader,
+Mesh convertPrimitive(const tinygltf::Primitive& primitive, AccessorReader& reader,
                       const std::string& path, const std::string& where) {
   static const char* kUnsupported[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
   if (primitive.mode >= TINYGLTF_MODE_POINTS && primitive.mode <= TINYGLTF_MODE_LINE_STRIP)

@@ -1,0 +1,43 @@
+#pragma once
+// The loader's stated limits: what a glTF file may ask of memory and stack,
+// checked before anything is allocated, so a hostile file gets a spec::Error
+// instead of exhausting memory or the stack. Internal to the glTF loader.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace spec::scene::gltf {
+
+// A scene file, and each external buffer or image it names. GLB's own length
+// field is 32 bits, and tinygltf takes sizes as `unsigned int`, so 4 GiB is a
+// hard ceiling; 1 GiB leaves room for the decoded copies.
+constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30;
+
+// Nesting of JSON arrays and objects. tinygltf converts extras recursively and
+// overflows the stack near 100,000 levels; real files need fewer than 16.
+constexpr int kMaxJsonDepth = 256;
+
+// Accessor data read into the scene, summed over every read (as many bytes as
+// the largest file): a small file can name one large buffer view from many
+// primitives, or give an accessor without a buffer view any count.
+constexpr uint64_t kMaxDecodedBytes = uint64_t(1) << 30;
+
+// Pixels of one decoded image (8192 x 8192, 256 MiB as RGBA8), checked from
+// its header before decoding: a few kilobytes of PNG can declare gigabytes.
+constexpr uint64_t kMaxImagePixels = uint64_t(1) << 26;
+
+// Quoted file content (names, URIs, tinygltf's and the JSON parser's messages)
+// is cut to this many characters, so every error stays one readable line.
+constexpr size_t kMaxQuotedChars = 200;
+
+// `text` on one line of printable characters (control characters, which a
+// terminal would act on, become spaces), cut to kMaxQuotedChars with "...".
+inline std::string clipped(std::string text) {
+  for (char& c : text)
+    if ((unsigned char)c < 0x20 || c == 0x7f) c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.size() > kMaxQuotedChars) text = text.substr(0, kMaxQuotedChars) + "...";
+  return text;
+}
+
+}  // namespace spec::scene::gltf
