@@ -25,7 +25,10 @@ using namespace gltf;
 class SceneBuilder {
  public:
   SceneBuilder(const tinygltf::Model& model, const std::string& path, uint64_t fileBytes)
-      : model_(model), path_(path), reader_(model, path, fileBytes), visited_(model.nodes.size(), false) {}
+      : model_(model),
+        path_(path),
+        reader_(model, path, fileBytes, decodedBudget(fileBytes)),
+        visited_(model.nodes.size(), false) {}
 
   Scene build() {
     for (const std::string& extension : model_.extensionsRequired)

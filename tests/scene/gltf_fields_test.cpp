@@ -30,7 +30,6 @@ TEST(GltfFields, IndicesBeyondIntAreOutOfRange) {
   file.json["scene"] = uint64_t(1) << 32;
   expectLoadError(file.writeEmbedded("scene_2_32.gltf"), ".gltf: scene 4294967296 is out of range (the file has 1 scenes)");
   file = triangle();
-  file.json["lights"] = json::array();
   file.json["extensions"] = {{"KHR_lights_punctual", {{"lights", {{{"type", "point"}}}}}}};
   file.json["nodes"][0]["extensions"] = {{"KHR_lights_punctual", {{"light", uint64_t(1) << 32}}}};
   expectLoadError(file.writeEmbedded("light_2_32.gltf"),

@@ -93,6 +93,20 @@ TEST(GltfHostile, AccessorWithoutBufferViewCannotOutgrowTheFile) {
   EXPECT_EQ(scene.meshes[0].vertices[2].position, glm::vec3(0.0f));
 }
 
+TEST(GltfHostile, SharedAccessorsCannotMultiplyTheFile) {
+  // 300 KB of positions named by 300 meshes would decode to 92 MB: more than the
+  // 64 MiB plus 16 bytes per byte of file that a scene may read.
+  TestGltf file;
+  std::vector<float> xyz(3 * 25602);  // 8534 triangles
+  for (size_t i = 0; i < xyz.size(); ++i) xyz[i] = float(i % 7);
+  const int position = file.positions(xyz);
+  for (int m = 0; m < 300; ++m) file.node({{"mesh", file.mesh({{"attributes", {{"POSITION", position}}}})}});
+  const std::string path = file.writeGlb("shared.glb");
+  const uint64_t budget = (uint64_t(64) << 20) + 16 * std::filesystem::file_size(path);
+  expectLoadError(path, "POSITION accessor 0: 25602 elements of 12 bytes (307224 bytes) would take the scene past "
+                        "the loader's limit of " + std::to_string(budget) + " bytes of accessor data");
+}
+
 TEST(GltfHostile, DeviceIsRefused) {
   // --scene /dev/zero read until memory ran out.
   expectLoadError("/dev/zero", "is a character device, not a regular file");

@@ -3,7 +3,7 @@
 // against the buffer view and the buffer first (tinygltf checks few of these),
 // so a bad file gives a spec::Error instead of an out-of-bounds read, and with
 // every read's size checked before allocation against a budget
-// (kMaxDecodedBytes for the whole scene; for accessors without a buffer view,
+// (decodedBudget for the whole scene; for accessors without a buffer view,
 // which read as zeros, no more bytes than the file has). Internal to the glTF
 // loader.
 #include <cstdint>
@@ -20,10 +20,10 @@ namespace spec::scene::gltf {
 class AccessorReader {
  public:
   // `path` names the file in error messages; `fileBytes` is its size;
-  // `decodedBudget` the bytes all reads together may return.
+  // `budget` the bytes all reads together may return (decodedBudget(fileBytes)).
   AccessorReader(const tinygltf::Model& model, const std::string& path, uint64_t fileBytes,
-                 uint64_t decodedBudget = kMaxDecodedBytes)
-      : model_(model), path_(path), fileBytes_(fileBytes), decodedBudget_(decodedBudget) {}
+                 uint64_t budget)
+      : model_(model), path_(path), fileBytes_(fileBytes), decodedBudget_(budget) {}
 
   // A VEC3 FLOAT accessor (POSITION, NORMAL); `semantic` names it in errors.
   std::vector<glm::vec3> readVec3(int accessor, const std::string& semantic);

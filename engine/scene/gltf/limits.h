@@ -17,10 +17,16 @@ constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30;
 // overflows the stack near 100,000 levels; real files need fewer than 16.
 constexpr int kMaxJsonDepth = 256;
 
-// Accessor data read into the scene, summed over every read (as many bytes as
-// the largest file): a small file can name one large buffer view from many
-// primitives, or give an accessor without a buffer view any count.
+// Accessor data read into the scene, summed over every read: a small file can
+// name one buffer view from thousands of primitives, or give an accessor
+// without a buffer view any count. A scene may read 64 MiB plus 16 bytes per
+// byte of its file (byte texcoords and indices decode to 4 times their size,
+// and primitives may share accessors), and never more than 1 GiB.
 constexpr uint64_t kMaxDecodedBytes = uint64_t(1) << 30;
+constexpr uint64_t decodedBudget(uint64_t fileBytes) {
+  const uint64_t relative = (uint64_t(64) << 20) + 16 * fileBytes;
+  return relative < kMaxDecodedBytes ? relative : kMaxDecodedBytes;
+}
 
 // Pixels of one decoded image (8192 x 8192, 256 MiB as RGBA8), checked from
 // its header before decoding: a few kilobytes of PNG can declare gigabytes.
