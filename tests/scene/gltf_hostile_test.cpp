@@ -169,6 +169,8 @@ TEST(GltfHostile, EmptyImageDataUriIsRefused) {
   TestGltf file = triangle();
   file.json["images"] = {{{"uri", "data:image/png;base64,"}}};
   expectLoadError(file.writeEmbedded("empty_image.gltf"), "image 0: data URI holds no bytes");
+  file.json["images"] = {{{"uri", "data:image/png;base64,="}}};  // padding alone
+  expectLoadError(file.writeEmbedded("padding_image.gltf"), "image 0: data URI holds no bytes");
 }
 
 TEST(GltfHostile, ZeroLengthGlbBufferIsRefused) {

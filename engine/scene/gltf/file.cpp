@@ -100,7 +100,8 @@ std::string percentDecode(const std::string& uri) {
 size_t base64DecodedSize(const std::string& payload) {
   size_t padding = 0;
   for (size_t i = payload.size(); i > 0 && payload[i - 1] == '='; --i) ++padding;
-  return payload.size() / 4 * 3 - std::min<size_t>(padding, 2);
+  const size_t whole = payload.size() / 4 * 3;
+  return whole - std::min({padding, size_t(2), whole});  // "=" alone decodes to nothing, not to -1
 }
 
 // Buffer sources must hold byteLength bytes: external files must exist and be
