@@ -40,6 +40,18 @@ TEST(GltfErrors, GlbCutInsideItsHeader) {
   expectLoadError(path, "truncated GLB");
 }
 
+TEST(GltfErrors, GlbHeaderDeclaringTooFewBytes) {
+  // A declared length below the 20 bytes of header made the JSON chunk's bound wrap around:
+  // the loader read past the end of the file's bytes.
+  const std::string path = triangle().writeGlb("short_header.glb");
+  std::vector<char> bytes(std::filesystem::file_size(path));
+  std::ifstream(path, std::ios::binary).read(bytes.data(), std::streamsize(bytes.size()));
+  bytes[8] = 12, bytes[9] = bytes[10] = bytes[11] = 0;
+  bytes[12] = char(0xF0), bytes[13] = bytes[14] = bytes[15] = char(0xFF);  // JSON chunk of ~4 GB
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  expectLoadError(path, "invalid GLB: the header declares 12 bytes, too few for the header and a chunk");
+}
+
 TEST(GltfErrors, MissingExternalBuffer) {
   const std::string path = triangle().writeExternal("lost.gltf");
   std::filesystem::remove(checks::testFolder() / "lost.bin");

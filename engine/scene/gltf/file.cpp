@@ -42,6 +42,9 @@ std::string glbJson(const std::vector<uint8_t>& bytes, const std::string& path, 
   if (declared > bytes.size())
     fail(path, "truncated GLB: the header declares " + std::to_string(declared) + " bytes but the file has " +
                    std::to_string(bytes.size()));
+  if (declared < 20)  // and `declared - 20` below must not wrap around
+    fail(path, "invalid GLB: the header declares " + std::to_string(declared) +
+                   " bytes, too few for the header and a chunk");
   const size_t jsonLength = readU32(bytes, 12);
   if (readU32(bytes, 16) != kChunkJson) fail(path, "invalid GLB: the first chunk is not JSON");
   if (jsonLength > declared - 20)
