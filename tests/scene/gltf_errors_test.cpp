@@ -73,6 +73,17 @@ TEST(GltfErrors, ShortEmbeddedBuffer) {
                             " bytes, fewer than its byteLength " + std::to_string(file.bin.size() + 16));
 }
 
+TEST(GltfErrors, EmbeddedBufferThatIsNotBase64) {
+  TestGltf file = triangle();
+  file.writeEmbedded("not_base64.gltf");  // fills in the buffer
+  std::string uri = file.json["buffers"][0]["uri"];
+  const size_t comma = uri.find(',');
+  uri[comma + 5] = '*';
+  file.json["buffers"][0]["uri"] = uri;
+  expectLoadError(TestGltf::writeText("not_base64.gltf", file.json.dump()),
+                  "buffer 0: data URI holds a character that is not base64 at position " + std::to_string(comma + 5));
+}
+
 TEST(GltfErrors, BufferViewOutsideBuffer) {
   TestGltf file = triangle();
   file.json["bufferViews"][0]["byteLength"] = 400;

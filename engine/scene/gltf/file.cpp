@@ -125,7 +125,14 @@ void checkBufferSources(const nlohmann::json& json, const std::string& path) {
       const size_t comma = uri.find(',');
       if (comma == std::string::npos || uri.rfind(";base64", comma) == std::string::npos)
         fail(path, name + ": data URI is not base64 encoded");
-      const size_t size = base64DecodedSize(uri.substr(comma + 1));
+      const std::string payload = uri.substr(comma + 1);
+      // tinygltf's message for this quotes the URI and names no buffer.
+      const size_t bad = payload.find_first_not_of(
+          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=");
+      if (bad != std::string::npos)
+        fail(path, name + ": data URI holds a character that is not base64 at position " +
+                       std::to_string(comma + 1 + bad));
+      const size_t size = base64DecodedSize(payload);
       if (size < length)
         fail(path, name + ": data URI holds " + std::to_string(size) + " bytes, fewer than its byteLength " +
                        std::to_string(length));
