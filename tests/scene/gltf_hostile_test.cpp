@@ -73,6 +73,21 @@ TEST(GltfHostile, DeeplyNestedJsonIsRefused) {
   EXPECT_EQ(loadGltf(deepExtras("nested_json.gltf", 250)).instances.size(), 1u);
 }
 
+TEST(GltfHostile, TooManyJsonValuesAreRefused) {
+  // 34 MB of "[0,0,...]" in extras: 2^24 + 1 values, which tinygltf would copy twice more.
+  TestGltf file = triangle();
+  file.json["nodes"][0]["extras"] = "MANY";
+  file.writeEmbedded("many.gltf");  // fills in the buffer
+  std::string zeros(2 * ((size_t(1) << 24) + 1) + 1, '0');
+  zeros.front() = '[';
+  for (size_t i = 2; i + 1 < zeros.size(); i += 2) zeros[i] = ',';
+  zeros.back() = ']';
+  std::string text = file.json.dump();
+  text.replace(text.find("\"MANY\""), 6, zeros);
+  expectLoadError(TestGltf::writeText("many.gltf", text),
+                  "malformed glTF: more JSON values and keys than the loader's limit of 16777216");
+}
+
 TEST(GltfHostile, AccessorWithoutBufferViewCannotOutgrowTheFile) {
   // A 22 KB GLB whose POSITION has no bufferView and 2^28 elements grew past 11 GB.
   TestGltf file = triangle();

@@ -60,21 +60,28 @@ std::string glbJson(const std::vector<uint8_t>& bytes, const std::string& path, 
 }
 
 // nlohmann's parser is iterative, so it measures the depth that tinygltf's
-// recursive conversion of the same text could not survive.
+// recursive conversion of the same text could not survive, and counts the
+// values, each of which tinygltf copies again (a 1 GiB file of "[0,0,...]"
+// would take tens of gigabytes as JSON objects).
 nlohmann::json parseJson(const std::string& text, const std::string& path) {
   struct TooDeep {};
-  const auto limitDepth = [](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+  struct TooMany {};
+  uint64_t values = 0;
+  const auto limit = [&values](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    using Event = nlohmann::json::parse_event_t;
     // `depth` counts the containers around the one that starts.
-    const bool starts = event == nlohmann::json::parse_event_t::object_start ||
-                        event == nlohmann::json::parse_event_t::array_start;
-    if (starts && depth >= kMaxJsonDepth) throw TooDeep{};
+    if ((event == Event::object_start || event == Event::array_start) && depth >= kMaxJsonDepth) throw TooDeep{};
+    if (event != Event::object_end && event != Event::array_end && ++values > kMaxJsonValues) throw TooMany{};
     return true;
   };
   try {
-    return nlohmann::json::parse(text, limitDepth);
+    return nlohmann::json::parse(text, limit);
   } catch (const TooDeep&) {
     fail(path, "malformed glTF: JSON arrays and objects nested deeper than the loader's limit of " +
                    std::to_string(kMaxJsonDepth) + " levels");
+  } catch (const TooMany&) {
+    fail(path, "malformed glTF: more JSON values and keys than the loader's limit of " +
+                   std::to_string(kMaxJsonValues));
   } catch (const nlohmann::json::exception& e) {
     // nlohmann's message starts with "[json.exception.parse_error.101] "; the rest is the useful part,
     // though it may quote a whole token (a data URI of megabytes).

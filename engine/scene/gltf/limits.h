@@ -17,6 +17,10 @@ constexpr uint64_t kMaxFileBytes = uint64_t(1) << 30;
 // overflows the stack near 100,000 levels; real files need fewer than 16.
 constexpr int kMaxJsonDepth = 256;
 
+// JSON values and keys. Each costs tens of bytes once parsed, and tinygltf
+// parses the text again; a scene of 100,000 nodes needs about 2 million.
+constexpr uint64_t kMaxJsonValues = uint64_t(1) << 24;
+
 // Accessor data read into the scene, summed over every read: a small file can
 // name one buffer view from thousands of primitives, or give an accessor
 // without a buffer view any count. A scene may read 64 MiB plus 16 bytes per
