@@ -22,13 +22,16 @@
 // Every problem with the file throws spec::Error with one line
 // "<path>: <problem>" (quoted content cut to 200 characters); nothing is read
 // before it is range-checked. Hostile files meet stated limits, checked before
-// anything is allocated: the scene and each file it names must be a regular
-// file (not a FIFO or device) of at most 1 GiB; JSON may nest at most 256
-// levels; every index, offset, stride and count must be an exact non-negative
-// integer in range; accessor reads total at most 64 MiB plus 16 bytes per
-// byte of file, and 1 GiB, per scene, and an accessor without a buffer view
-// (zeros) no more bytes than the file has; an image at most 2^26 pixels. Node hierarchies of any depth load (the walk
-// does not recurse).
+// anything is allocated (engine/scene/gltf/limits.h):
+// - the scene and each file it names: a regular file (not a FIFO, device or
+//   directory) of at most 1 GiB;
+// - JSON: at most 256 levels deep and 2^24 values; every index, offset,
+//   stride and count an exact non-negative integer in range;
+// - accessor reads: at most 64 MiB plus 16 bytes per byte of file (and 1 GiB)
+//   per scene; an accessor without a buffer view (zeros) no more bytes than
+//   the file has;
+// - images: at most 2^26 pixels, measured from the header before decoding.
+// Node hierarchies of any depth load (the walk does not recurse).
 #include <string>
 
 #include "engine/scene/scene.h"
