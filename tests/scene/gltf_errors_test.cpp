@@ -5,38 +5,17 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/base/error.h"
-#include "engine/scene/gltf_loader.h"
-#include "tests/scene/gltf_test_files.h"
+#include "tests/scene/gltf_error_checks.h"
 
 namespace spec::scene {
 namespace {
 
+using checks::expectLoadError;
 using checks::kFloat;
 using checks::kUnsignedShort;
 using checks::TestGltf;
+using checks::triangle;
 using nlohmann::json;
-
-void expectLoadError(const std::string& path, const std::string& problem) {
-  try {
-    loadGltf(path);
-    ADD_FAILURE() << path << " loaded without an error; expected: " << problem;
-  } catch (const Error& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(problem), std::string::npos) << "message: " << message << "\nexpected: " << problem;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  }
-}
-
-// One triangle with indices; the tests break one part of it.
-TestGltf triangle() {
-  TestGltf file;
-  const int position = file.positions(checks::upTriangle());
-  const int indices = file.accessor(std::vector<uint16_t>{0, 1, 2}, "SCALAR", kUnsignedShort, 3);
-  file.node({{"mesh", file.mesh({{"attributes", {{"POSITION", position}}}, {"indices", indices}})}});
-  return file;
-}
 
 TEST(GltfErrors, MissingFile) {
   const std::string path = (checks::testFolder() / "absent.gltf").string();
@@ -61,6 +40,18 @@ TEST(GltfErrors, GlbCutInsideItsHeader) {
   expectLoadError(path, "truncated GLB");
 }
 
+TEST(GltfErrors, GlbHeaderDeclaringTooFewBytes) {
+  // A declared length below the 20 bytes of header made the JSON chunk's bound wrap around:
+  // the loader read past the end of the file's bytes.
+  const std::string path = triangle().writeGlb("short_header.glb");
+  std::vector<char> bytes(std::filesystem::file_size(path));
+  std::ifstream(path, std::ios::binary).read(bytes.data(), std::streamsize(bytes.size()));
+  bytes[8] = 12, bytes[9] = bytes[10] = bytes[11] = 0;
+  bytes[12] = char(0xF0), bytes[13] = bytes[14] = bytes[15] = char(0xFF);  // JSON chunk of ~4 GB
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  expectLoadError(path, "invalid GLB: the header declares 12 bytes, too few for the header and a chunk");
+}
+
 TEST(GltfErrors, MissingExternalBuffer) {
   const std::string path = triangle().writeExternal("lost.gltf");
   std::filesystem::remove(checks::testFolder() / "lost.bin");
@@ -80,6 +71,17 @@ TEST(GltfErrors, ShortEmbeddedBuffer) {
   TestGltf::writeText("short_uri.gltf", file.json.dump());
   expectLoadError(path, "buffer 0: data URI holds " + std::to_string(file.bin.size()) +
                             " bytes, fewer than its byteLength " + std::to_string(file.bin.size() + 16));
+}
+
+TEST(GltfErrors, EmbeddedBufferThatIsNotBase64) {
+  TestGltf file = triangle();
+  file.writeEmbedded("not_base64.gltf");  // fills in the buffer
+  std::string uri = file.json["buffers"][0]["uri"];
+  const size_t comma = uri.find(',');
+  uri[comma + 5] = '*';
+  file.json["buffers"][0]["uri"] = uri;
+  expectLoadError(TestGltf::writeText("not_base64.gltf", file.json.dump()),
+                  "buffer 0: data URI holds a character that is not base64 at position " + std::to_string(comma + 5));
 }
 
 TEST(GltfErrors, BufferViewOutsideBuffer) {
@@ -119,8 +121,8 @@ TEST(GltfErrors, AccessorIndexOutOfRange) {
 TEST(GltfErrors, BufferViewIndexOutOfRange) {
   TestGltf file = triangle();
   file.json["accessors"][1]["bufferView"] = 7;
-  // tinygltf catches this one itself.
-  expectLoadError(file.writeEmbedded("view_index.gltf"), "accessor[1] invalid bufferView");
+  expectLoadError(file.writeEmbedded("view_index.gltf"),
+                  "accessor 1: bufferView 7 is out of range (the file has 2 bufferViews)");
 }
 
 TEST(GltfErrors, IndexValueOutOfRange) {
@@ -175,7 +177,7 @@ TEST(GltfErrors, BadReflectorShape) {
                   "node 0: reflector shape \"cube\" is not \"sphere\", \"ellipsoid\" or \"mesh\"");
   file.json["nodes"][0]["extras"] = {{"reflector", {{"center", {1, 2}}}}};
   expectLoadError(file.writeEmbedded("center.gltf"),
-                  "node 0: reflector center [1,2] is not an array of 3 finite numbers");
+                  "node 0: reflector center [1,2] is not an array of 3 finite 32-bit floats");
 }
 
 TEST(GltfErrors, CameraIndexOutOfRange) {
