@@ -97,16 +97,16 @@ int runRender(const std::vector<std::string>& argv) {
 
   if (compare) {
     GpuSession gpu(args);
-    renderCompareSheet(args, gpu, scene, camera, options, output);
+    namingSceneFile(args, [&] { renderCompareSheet(args, gpu, scene, camera, options, output); });
     return 0;
   }
   RenderOutput result;
   if (method == "embree") {
-    result = renderEmbree(args, scene, camera, size.x, size.y);
+    namingSceneFile(args, [&] { result = renderEmbree(args, scene, camera, size.x, size.y); });
   } else {
     GpuSession gpu(args);
     options.method = reflection::parseReflectionMethod(method);
-    result = renderRaster(gpu, scene, camera, options);
+    namingSceneFile(args, [&] { result = renderRaster(gpu, scene, camera, options); });
   }
   writeRenderOutput(output, result.image, reflection::reflectorMask(scene, result.instanceIds, size.x, size.y));
   return 0;

@@ -38,6 +38,17 @@ scene::Scene loadSceneFromArguments(const Arguments& args) {
   return scene::loadGltf(source);
 }
 
+void namingSceneFile(const Arguments& args, const std::function<void()>& work) {
+  const std::string source = args.text("--scene").value_or("builtin");
+  try {
+    work();
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    if (source == "builtin" || message.rfind(source + ":", 0) == 0) throw;
+    fail(source, message);
+  }
+}
+
 namespace {
 
 // Narrower views are all one pixel; wider ones squeeze everything into the

@@ -103,10 +103,12 @@ int runSolve(const std::vector<std::string>& argv) {
   reflection::SceneSolve solve;
   if (options.device == reflection::SolverDevice::Gpu) {
     GpuSession gpu(args);
-    solve = reflection::solveScene(scene, camera, size.x, size.y, options, &gpu.context(), gpu.pool());
+    namingSceneFile(args, [&] {
+      solve = reflection::solveScene(scene, camera, size.x, size.y, options, &gpu.context(), gpu.pool());
+    });
     gpu.finish();
   } else {
-    solve = reflection::solveScene(scene, camera, size.x, size.y, options);
+    namingSceneFile(args, [&] { solve = reflection::solveScene(scene, camera, size.x, size.y, options); });
   }
   printSummary(solve, options);
   writeCsv(*out, solve);

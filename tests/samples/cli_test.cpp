@@ -13,6 +13,9 @@
 
 #include "engine/image/exr_io.h"
 #include "engine/image/png_io.h"
+#include "engine/scene/gltf_writer.h"
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_builder.h"
 #include "tests/samples/cli_checks.h"
 #include "tests/samples/cli_runner.h"
 
@@ -114,6 +117,35 @@ TEST(SpecularCli, BadSceneFilesFailWithOneLineAndNoOutput) {
   }
   EXPECT_FALSE(fs::exists(out));
   fs::remove(malformed);
+  EXPECT_TRUE(folderIsEmpty(folder));
+}
+
+// A scene the loader accepts but a later stage refuses (a mirror torus is not
+// star-shaped around any point): the error still names the file, as the
+// loader's own errors do.
+TEST(SpecularCli, ErrorsFoundAfterLoadingNameTheSceneFile) {
+  const std::string folder = freshTestFolder("post-load-errors");
+  scene::Scene torus;
+  const uint32_t mirror = scene::addMaterial(torus, "mirror", glm::vec3(0.9f), 1.0f, 0.0f);
+  scene::addMeshInstance(torus, "mirror torus", scene::makeTorus(1.0f, 0.3f, 32, 16), mirror,
+                         glm::mat4(1.0f));
+  const std::string path = folder + "/torus.gltf";
+  scene::writeGltf(torus, path, scene::GltfContainer::EmbeddedBuffer);
+  const std::string out = folder + "/torus.png";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", "--scene", path, "--size", "32x32", "--out", out},
+        std::vector<std::string>{"solve", "--scene", path, "--size", "32x32", "--out", folder + "/t.csv"}}) {
+    const CliRun run = runCli(args);
+    EXPECT_EQ(run.exitCode, 1) << run.err;
+    // The device line comes first; the error is the one line after it.
+    const std::string prefix = "specular " + args[0] + ": ";
+    const size_t error = run.err.find(prefix);
+    ASSERT_NE(error, std::string::npos) << run.err;
+    EXPECT_EQ(lineCount(run.err.substr(error)), 1u) << run.err;
+    EXPECT_EQ(run.err.compare(error, prefix.size() + path.size() + 2, prefix + path + ": "), 0) << run.err;
+    EXPECT_NE(run.err.find("mirror torus", error), std::string::npos) << run.err;
+  }
+  fs::remove(path);
   EXPECT_TRUE(folderIsEmpty(folder));
 }
 
