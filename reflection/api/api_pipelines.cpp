@@ -161,17 +161,43 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
   }
   {
     // The reflector again onto the host's colour target, adding its
-    // reflection; the depth test keeps its frontmost surface.
-    Module fragment(device, spv_host_composite_frag);
+    // reflection once per pixel, from its frontmost surface. Additive blending
+    // adds every fragment that passes, and a depth test alone keeps only the
+    // fragments nearer than those drawn before them: a farther surface drawn
+    // first is added too. Culling back faces would mend that for closed
+    // reflectors only (an open one, a bowl, shows both faces). So both kinds
+    // get the same two draws: first the reflector's depth alone (LESS, written),
+    // then the composite on the fragments at that depth. That test is
+    // LESS_OR_EQUAL with the composite's depth pulled 2 depth units nearer:
+    // the two pipelines run the same vertex code (gl_Position precise), yet
+    // nothing makes two pipelines round it alike to the last bit, and a
+    // farther face lies more than 2 units behind except within a fraction of
+    // a pixel of a fold. The composite's stencil pass op raises the mask's 1,
+    // so that a second fragment passing the depth test there (or two faces
+    // meeting on a pixel centre) fails the stencil test instead of adding
+    // again. Neither draw culls, so the winding of mirrored transforms does
+    // not matter.
     gpu::GraphicsPipelineDesc desc = moduleTarget;
     desc.colorFormats = {colorFormat};
     desc.vertexShader = reflector.module;
-    desc.fragmentShader = fragment.module;
     desc.cullMode = VK_CULL_MODE_NONE;
     desc.depthCompare = VK_COMPARE_OP_LESS;
     desc.stencilTest = true;
     desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
     desc.stencilBack = desc.stencilFront;
+    desc.colorWrite = false;
+    p.compositeDepth = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+
+    Module fragment(device, spv_host_composite_frag);
+    desc.fragmentShader = fragment.module;
+    desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
+    desc.depthWrite = false;
+    desc.depthBias = true;
+    desc.depthBiasConstant = -2.0f;
+    desc.stencilFront =
+        gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_INCREMENT_AND_CLAMP, 1);
+    desc.stencilBack = desc.stencilFront;
+    desc.colorWrite = true;
     desc.blend = gpu::BlendMode::Additive;
     p.composite = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
   }
@@ -180,7 +206,8 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
 
 void destroyPipelines(VkDevice device, Pipelines& p) {
   const VkPipeline pipelines[] = {p.transform, p.resultsToWorld, p.compact, p.backFaces[0],
-                                  p.backFaces[1], p.mask, p.reflected, p.composite, p.cubeBuild};
+                                  p.backFaces[1], p.mask, p.reflected, p.compositeDepth, p.composite,
+                                  p.cubeBuild};
   for (VkPipeline pipeline : pipelines)
     if (pipeline) vkDestroyPipeline(device, pipeline, nullptr);
   if (p.computeLayout) vkDestroyPipelineLayout(device, p.computeLayout, nullptr);

@@ -88,6 +88,7 @@ struct Pipelines {
   std::array<VkPipeline, 2> backFaces{};  // [mirrored]
   VkPipeline mask = VK_NULL_HANDLE;
   VkPipeline reflected = VK_NULL_HANDLE;
+  VkPipeline compositeDepth = VK_NULL_HANDLE;  // the reflector's depth for the composite
   VkPipeline composite = VK_NULL_HANDLE;
   VkDescriptorSetLayout cubeBuildSet = VK_NULL_HANDLE;
   VkPipelineLayout cubeBuildLayout = VK_NULL_HANDLE;

@@ -288,15 +288,20 @@ class Recorder {
     gpu::pipelineBarrier(cmd_, {}, before);
     const VkRenderingAttachmentInfo color =
         gpu::renderingAttachment(f_.colorView, kColorAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
-    // Depth cleared for the reflector's own frontmost-surface test; stencil kept.
+    // Depth cleared for the reflector's own frontmost surface; stencil kept.
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
     const VkRenderingAttachmentInfo stencil =
         gpu::renderingAttachment(slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
     beginRendering(cmd_, f_.extent, &color, &depth, &stencil);
-    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.composite);
+    // The frontmost depth first, then the reflection added only there, once a
+    // pixel (see createPipelines): a farther face drawn before a nearer one
+    // must not add the reflection a second time.
     bindDrawSets(x, x.meshSet, x.textureSet);
-    vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
+    for (VkPipeline pipeline : {p_.compositeDepth, p_.composite}) {
+      vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
+    }
     vkCmdEndRendering(cmd_);
   }
 

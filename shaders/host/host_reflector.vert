@@ -17,6 +17,10 @@ layout(std430, set = 1, binding = SPEC_HOST_DRAW_INSTANCES) readonly buffer Inst
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
+// The composite draws the reflector twice, its depth first and then the
+// reflection at that depth: no fused multiply-adds that one pipeline's
+// compilation could choose and the other's not.
+precise gl_Position;
 
 void main() {
   HostInstance instance = instances[push.instance];

@@ -5,6 +5,7 @@ specular_add_test(specular_api_tests
   SOURCES
     api_frame_test.cpp
     api_mesh_reflector_test.cpp
+    composite_test.cpp
     api_requirements_test.cpp
     api_test_host.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
