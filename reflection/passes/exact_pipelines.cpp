@@ -129,7 +129,10 @@ void createExactPipelines(VkDevice device, ExactReflections& r) {
   }
   {
     // Pass 5: the reflector again, adding its reflection; no culling, the
-    // depth test keeps its frontmost surface.
+    // depth test keeps its frontmost surface. The depth test alone lets a
+    // farther face drawn first add too: the stencil pass op raises the mask's
+    // 1 so that each pixel is added once (the first face drawn there shades
+    // it; the host API's composite draws the frontmost depth first instead).
     Module vertex(device, spv_reflector_surface_vert);
     Module fragment(device, spv_reflection_composite_frag);
     gpu::GraphicsPipelineDesc desc = attachmentsOfReflectionTarget();
@@ -138,7 +141,8 @@ void createExactPipelines(VkDevice device, ExactReflections& r) {
     desc.cullMode = VK_CULL_MODE_NONE;
     desc.depthCompare = VK_COMPARE_OP_LESS;
     desc.stencilTest = true;
-    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
+    desc.stencilFront =
+        gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_INCREMENT_AND_CLAMP, 1);
     desc.stencilBack = desc.stencilFront;
     desc.blend = gpu::BlendMode::Additive;
     r.compositePipeline = gpu::createGraphicsPipeline(device, r.drawLayout, desc);

@@ -1,12 +1,14 @@
 // The composite adds the reflection once per pixel, from the reflector's
 // frontmost surface, whatever order its faces are drawn in: a mirror sphere
-// seen from below, closed and open, against the Embree reference.
+// seen from below, closed and open, against the Embree reference; and the
+// built-in path's composite (reflection/passes) adds it once too.
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
 #include "engine/image/compare.h"
 #include "engine/render/scene_packing.h"
+#include "reflection/passes/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/api/api_test_host.h"
 #include "tests/passes/passes_scenes.h"
@@ -62,6 +64,29 @@ TEST_F(CompositeTest, TheReflectionIsAddedOncePerPixelWhateverTheFaceOrder) {
     EXPECT_LT(error.meanAbsError, 0.005) << (open ? "open" : "closed");
     EXPECT_LT(error.shareOverThreshold, 0.035) << (open ? "open" : "closed");
   }
+}
+
+// The built-in path (reflection/passes, `specular render`) adds once per
+// pixel through its stencil alone, shaded by the first face drawn there.
+TEST_F(CompositeTest, TheBuiltInPathAddsTheReflectionOncePerPixel) {
+  const passes_test::TestScene t = mirrorFromBelow(false);
+  reflection::ReflectionRenderOptions options;
+  options.width = options.height = kSize;
+  options.reflectors = t.reflectors;
+  const reflection::ReflectionFrame frame =
+      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
+  const reference::ReferenceResult expected = referenceOf(t.scene, t.camera, kSize);
+  const image::Mask mask = both(idMask(frame.instanceIds, kMirror, kSize),
+                                idMask(expected.instanceIds, kMirror, kSize));
+  const image::CompareResult error = compareOn(frame.image, expected.image, mask);
+  std::printf("built-in, mirror from below: mean error %.5f, over threshold %.4f of %llu\n",
+              error.meanAbsError, error.shareOverThreshold,
+              static_cast<unsigned long long>(error.pixelCount));
+  EXPECT_GT(error.pixelCount, 2000u);
+  // Measured as for the host API above: mean 0.0032, 2.3% (0.058, 37% with
+  // the reflection added twice).
+  EXPECT_LT(error.meanAbsError, 0.005);
+  EXPECT_LT(error.shareOverThreshold, 0.035);
 }
 
 }  // namespace
