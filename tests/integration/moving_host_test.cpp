@@ -27,24 +27,21 @@ constexpr uint32_t kSize = 160;
 
 // The kept frames and the bound on each one's mean error (tone-mapped, over
 // the eroded mirror mask). Measured on lavapipe (llvmpipe, 256 bits), 160x160,
-// 2026-12-15: MAE 0.000332, 0.000200, 0.000502, 0.000288 and 0.00499; each
+// 2026-12-15: MAE 0.000332, 0.000200, 0.000502, 0.000288 and 0.000873; each
 // bound is about 1.5x its frame's measurement, for the +-1 px edge differences
 // lavapipe shows between SIMD widths. What remains is the method's own error:
 // reflected edges are chords between reflected vertices (paper 4.5) and the
-// reflected shadows come from shadow maps, not shadow rays. Frame 59 is ten
-// times the others: rows of white streaks along the mirror's rim (from about
-// frame 48 on), where the module's composite adds the reflection twice: it
-// draws the reflector with no culling and additive blending, so a back face
-// rasterized before the front face in front of it adds too (the depth test
-// stops only later, farther fragments). The tool's built-in path shows the
-// same streaks on frame 58. With back faces culled in the composite, frame 59
-// measured 0.00087 and the others did not change: tighten its bound then.
+// reflected shadows come from shadow maps, not shadow rays. Frame 59 was
+// 0.00499 while the module's composite added the reflection twice where a
+// back face of the mirror was rasterized before the front face in front of it
+// (white streaks along the rim from about frame 48 on); the composite now
+// draws the reflector's depth first and adds once per pixel.
 struct KeptFrameBound {
   uint32_t frame;
   double maxMeanAbsError;
 };
 const KeptFrameBound kKept[] = {
-    {0, 0.0005}, {15, 0.0003}, {30, 0.00075}, {45, 0.00045}, {59, 0.0075}};
+    {0, 0.0005}, {15, 0.0003}, {30, 0.00075}, {45, 0.00045}, {59, 0.0013}};
 
 image::ImageRGBA toImage(const KeptFrame& frame) {
   image::ImageRGBA out(frame.width, frame.height);
