@@ -168,7 +168,8 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     // reflectors only (an open one, a bowl, shows both faces). So both kinds
     // get the same two draws: first the reflector's depth alone (LESS, written),
     // then the composite on the fragments at that depth. That test is
-    // LESS_OR_EQUAL with the composite's depth pulled 2 depth units nearer:
+    // LESS_OR_EQUAL with the composite's depth pulled 2 depth units (Vulkan's
+    // minimum resolvable difference, about a float's last bit there) nearer:
     // the two pipelines run the same vertex code (gl_Position precise), yet
     // nothing makes two pipelines round it alike to the last bit, and a
     // farther face lies more than 2 units behind except within a fraction of

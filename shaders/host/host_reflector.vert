@@ -19,7 +19,9 @@ layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 // The composite draws the reflector twice, its depth first and then the
 // reflection at that depth: no fused multiply-adds that one pipeline's
-// compilation could choose and the other's not.
+// compilation could choose and the other's not. (`invariant gl_Position`
+// would say more, but Mesa 22's SPIR-V reader, lavapipe's, ignores that
+// decoration on the gl_PerVertex member with a warning.)
 precise gl_Position;
 
 void main() {
