@@ -3,6 +3,7 @@
 add_library(specular_image
   atomic_file.cpp
   compare.cpp
+  exr_header_check.cpp
   exr_io.cpp
   interrupt_cleanup.cpp
   png_io.cpp

@@ -13,6 +13,7 @@
 
 #include "engine/base/error.h"
 #include "engine/image/atomic_file.h"
+#include "engine/image/exr_header_check.h"
 
 namespace spec::image {
 namespace {
@@ -20,8 +21,6 @@ namespace {
 static_assert(sizeof(glm::vec4) == 4 * sizeof(float), "pixels must be tightly packed RGBA floats");
 
 constexpr size_t kPixelStride = sizeof(glm::vec4);
-// Guards against corrupt headers that claim enormous data windows (1 GiB+ of RGBA32F).
-constexpr uint64_t kMaxPixels = uint64_t(1) << 26;
 
 // OpenEXR messages may span lines; spec::Error messages are one line.
 std::string oneLine(std::string message) {
@@ -64,6 +63,7 @@ ImageRGBA readExr(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) fail(path, "file not found");
   if (!std::filesystem::is_regular_file(path, ec)) fail(path, "not a regular file");
   if (!Imf::isOpenExrFile(path.c_str())) fail(path, "not an OpenEXR file");
+  checkExrHeader(path);  // before OpenEXR allocates what the header declares
 
   try {
     Imf::InputFile file(path.c_str());
@@ -71,9 +71,6 @@ ImageRGBA readExr(const std::string& path) {
     const int64_t width = int64_t(window.max.x) - window.min.x + 1;
     const int64_t height = int64_t(window.max.y) - window.min.y + 1;
     if (width <= 0 || height <= 0) fail(path, "empty data window");
-    if (uint64_t(width) * uint64_t(height) > kMaxPixels)
-      fail(path, "image of " + std::to_string(width) + "x" + std::to_string(height) +
-                     " is too large");
 
     const Imf::ChannelList& channels = file.header().channels();
     for (const char* name : {"R", "G", "B"})

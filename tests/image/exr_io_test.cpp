@@ -103,6 +103,57 @@ TEST(Exr, FileWithoutColourChannelsNamesTheChannel) {
   expectErrorNaming(path, "no channel 'R'", [&] { readExr(path); });
 }
 
+// Hand-made headers (OpenEXR's layout: magic, version, then attributes of
+// name, type, little-endian int32 size and value, ended by an empty name).
+std::string littleEndian32(std::initializer_list<int32_t> values) {
+  std::string bytes;
+  for (int32_t v : values)
+    for (int i = 0; i < 4; ++i) bytes += char((uint32_t(v) >> (8 * i)) & 0xFF);
+  return bytes;
+}
+std::string exrAttribute(const std::string& name, const std::string& type, const std::string& value) {
+  return name + '\0' + type + '\0' + littleEndian32({int32_t(value.size())}) + value;
+}
+const std::string kExrStart = std::string("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);  // magic, version 2
+
+// A scan-line header with `channelCount` FLOAT channels and the data window
+// (0,0)-(width-1,height-1), then one zero line offset.
+std::string exrHeader(int32_t width, int32_t height, int channelCount) {
+  std::string channels;
+  for (int c = 0; c < channelCount; ++c)
+    channels += std::string(1, char('A' + c % 26)) + std::to_string(c) + '\0' + littleEndian32({2, 0, 1, 1});
+  channels += '\0';
+  const std::string window = littleEndian32({0, 0, width - 1, height - 1});
+  return kExrStart + exrAttribute("channels", "chlist", channels) +
+         exrAttribute("compression", "compression", std::string(1, '\x03')) +
+         exrAttribute("dataWindow", "box2i", window) + exrAttribute("displayWindow", "box2i", window) +
+         exrAttribute("lineOrder", "lineOrder", std::string(1, '\0')) + '\0' + std::string(8, '\0');
+}
+
+// OpenEXR 3.1 allocates what a header declares before reading it; these are
+// refused first, naming the value (each once made OpenEXR ask for 0.5-1.75 GiB).
+TEST(Exr, HeadersThatDeclareMoreThanTheFileHoldsAreRefused) {
+  TempFolder folder;
+  const std::string huge = folder.file("huge_attribute.exr");
+  std::ofstream(huge, std::ios::binary)
+      << kExrStart + "comment" + '\0' + "opaque" + '\0' + littleEndian32({0x70000000}) + std::string(16, '\0');
+  expectErrorNaming(huge, "attribute 'comment' declares 1879048192 bytes", [&] { readExr(huge); });
+
+  const std::string wide = folder.file("wide_line.exr");
+  std::ofstream(wide, std::ios::binary) << exrHeader(1 << 24, 1, 1);
+  expectErrorNaming(wide, "data window of 16777216x1 pixels is too large", [&] { readExr(wide); });
+
+  const std::string channels = folder.file("many_channels.exr");
+  std::ofstream(channels, std::ios::binary) << exrHeader(4, 4, 1000);
+  expectErrorNaming(channels, "more than 64 channels", [&] { readExr(channels); });
+
+  const std::string multiPart = folder.file("multi_part.exr");
+  std::string bytes = exrHeader(4, 4, 3);
+  bytes[5] = 0x10;  // version flags: multi-part
+  std::ofstream(multiPart, std::ios::binary) << bytes;
+  expectErrorNaming(multiPart, "multi-part", [&] { readExr(multiPart); });
+}
+
 TEST(Exr, WritingAnEmptyImageOrIntoAMissingFolderFails) {
   TempFolder folder;
   const std::string empty = folder.file("empty.exr");

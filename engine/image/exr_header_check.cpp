@@ -1,0 +1,123 @@
+#include "engine/image/exr_header_check.h"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "engine/base/error.h"
+
+namespace spec::image {
+namespace {
+
+// The version field's flags (OpenEXR file layout, "version field").
+constexpr uint32_t kSingleTileFlag = 0x200;
+constexpr uint32_t kNonImageFlag = 0x800;  // deep data
+constexpr uint32_t kMultiPartFlag = 0x1000;
+
+// Little-endian reads over the header bytes; OpenEXR stores every number so.
+class HeaderReader {
+ public:
+  HeaderReader(const std::string& path, std::vector<char> bytes) : path_(path), bytes_(std::move(bytes)) {}
+
+  size_t left() const { return bytes_.size() - at_; }
+
+  std::string name(const char* what) {
+    const char* start = bytes_.data() + at_;
+    const void* end = std::memchr(start, '\0', std::min<size_t>(left(), 256));
+    if (!end) fail(path_, std::string("header truncated or ") + what + " longer than 255 characters");
+    std::string text(start, static_cast<const char*>(end));
+    at_ += text.size() + 1;
+    return text;
+  }
+
+  int32_t int32() {
+    if (left() < 4) fail(path_, "header truncated");
+    uint32_t value = 0;
+    for (int i = 3; i >= 0; --i) value = (value << 8) | uint8_t(bytes_[at_ + size_t(i)]);
+    at_ += 4;
+    return int32_t(value);
+  }
+
+  HeaderReader value(size_t size) {
+    HeaderReader part(path_, std::vector<char>(bytes_.begin() + long(at_), bytes_.begin() + long(at_ + size)));
+    at_ += size;
+    return part;
+  }
+
+ private:
+  const std::string& path_;
+  std::vector<char> bytes_;
+  size_t at_ = 0;
+};
+
+std::vector<char> headerBytes(const std::string& path, uint64_t maxBytes) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) fail(path, "cannot open");
+  std::vector<char> bytes(maxBytes);
+  file.read(bytes.data(), std::streamsize(bytes.size()));
+  bytes.resize(size_t(file.gcount()));
+  return bytes;
+}
+
+void checkDataWindow(const std::string& path, HeaderReader value, const ExrHeaderLimits& limits) {
+  const int64_t minX = value.int32(), minY = value.int32(), maxX = value.int32(), maxY = value.int32();
+  const int64_t width = maxX - minX + 1, height = maxY - minY + 1;
+  if (width <= 0 || height <= 0) fail(path, "empty data window");
+  if (width > limits.maxSide || height > limits.maxSide ||
+      uint64_t(width) * uint64_t(height) > limits.maxPixels)
+    fail(path, "data window of " + std::to_string(width) + "x" + std::to_string(height) +
+                   " pixels is too large (at most " + std::to_string(limits.maxSide) + " a side and " +
+                   std::to_string(limits.maxPixels) + " pixels)");
+}
+
+void checkChannels(const std::string& path, HeaderReader value, const ExrHeaderLimits& limits) {
+  uint32_t count = 0;
+  while (!value.name("a channel name").empty()) {
+    value.int32();  // pixel type
+    value.int32();  // pLinear and reserved bytes
+    value.int32();  // x sampling
+    value.int32();  // y sampling
+    if (++count > limits.maxChannels)
+      fail(path, "more than " + std::to_string(limits.maxChannels) + " channels");
+  }
+}
+
+void checkTiles(const std::string& path, HeaderReader value, const ExrHeaderLimits& limits) {
+  const uint32_t xSize = uint32_t(value.int32()), ySize = uint32_t(value.int32());
+  if (xSize == 0 || ySize == 0 || xSize > limits.maxSide || ySize > limits.maxSide)
+    fail(path, "tiles of " + std::to_string(xSize) + "x" + std::to_string(ySize) +
+                   " pixels (at most " + std::to_string(limits.maxSide) + " a side)");
+}
+
+}  // namespace
+
+void checkExrHeader(const std::string& path, const ExrHeaderLimits& limits) {
+  HeaderReader header(path, headerBytes(path, limits.maxHeaderBytes));
+  header.int32();  // magic, checked by the caller
+  const uint32_t version = uint32_t(header.int32());
+  if (version & kMultiPartFlag) fail(path, "multi-part OpenEXR files are not supported");
+  if (version & kNonImageFlag) fail(path, "deep OpenEXR files are not supported");
+  bool hasDataWindow = false;
+  for (;;) {
+    const std::string name = header.name("an attribute name");
+    if (name.empty()) break;
+    const std::string type = header.name("an attribute type");
+    const int32_t size = header.int32();
+    if (size < 0 || size_t(size) > header.left())
+      fail(path, "attribute '" + name + "' declares " + std::to_string(size) + " bytes, " +
+                     std::to_string(header.left()) + " are left in the header");
+    HeaderReader value = header.value(size_t(size));
+    if (name == "dataWindow" && type == "box2i") {
+      checkDataWindow(path, value, limits);
+      hasDataWindow = true;
+    } else if (name == "channels" && type == "chlist") {
+      checkChannels(path, value, limits);
+    } else if (name == "tiles" && type == "tiledesc" && (version & kSingleTileFlag)) {
+      checkTiles(path, value, limits);
+    }
+  }
+  if (!hasDataWindow) fail(path, "no dataWindow attribute");
+}
+
+}  // namespace spec::image
