@@ -416,6 +416,14 @@ typedef struct SpecularReflectorShapeDesc {
    * it before, or in, the command buffer of its next specularRecordFrame, on
    * the same queue, with the mesh's buffers already written. */
   VkCommandBuffer uploadCommandBuffer;
+
+  /* SPHERE, ELLIPSOID (added after 0.1.0: a host that sets a smaller
+   * structSize gets zero here): an open reflector, a mesh covering only part
+   * of the surface (a bowl), is the part n . (P - origin) <= clipPlane[3] of
+   * it, n = (clipPlane[0], [1], [2]) a unit vector in object space (origin: the
+   * centre for a SPHERE); a vertex whose reflection lies only beyond the plane
+   * has none. All zero: the whole closed surface. MESH: ignored. */
+  float clipPlane[4];
 } SpecularReflectorShapeDesc;
 
 SpecularResult specularCreateReflectorShape(SpecularContext context,

@@ -2,6 +2,7 @@
 // space), and their release once no frame in flight can use them.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -88,6 +89,16 @@ bool finite(const float* v, int n) {
   return true;
 }
 
+// An open analytic reflector's plane n . (P - O) <= w, object space.
+glm::vec4 clipPlane(const SpecularReflectorShapeDesc& d) {
+  const glm::vec4 clip = glm::make_vec4(d.clipPlane);
+  const float length = glm::length(glm::vec3(clip));
+  if (!finite(d.clipPlane, 4) || !(length == 0.0f || std::abs(length - 1.0f) <= 1e-4f))
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+            "desc.clipPlane must be finite with a unit (or all-zero) normal");
+  return length == 0.0f ? glm::vec4(0.0f) : clip;
+}
+
 void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
                 SpecularReflectorShape_T& shape) {
   shape.kind = d.kind;
@@ -105,6 +116,7 @@ void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
     if (!sphere && !noAxes) e.axes = glm::make_mat3(d.axes);
     const glm::vec3 origin = sphere ? e.center : glm::make_vec3(d.origin);
     shape.model = analyticReflector(e, origin, side);  // refuses an O outside
+    shape.model.clip = clipPlane(d);
     shape.ellipsoid = e;
     shape.origin = origin;
     shape.side = side;
@@ -177,12 +189,15 @@ SpecularResult specularCreateReflectorShape(SpecularContext context,
   if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
   return guarded(context->desc.log, context->desc.logUserData, "specularCreateReflectorShape", [&] {
     if (!shape) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "shape (the output) is null");
-    checkStruct(desc, SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC, sizeof(SpecularReflectorShapeDesc),
-                "desc");
+    // Version 0.1.0's struct ended before clipPlane: read what the host has.
+    checkStruct(desc, SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC,
+                offsetof(SpecularReflectorShapeDesc, clipPlane), "desc");
+    SpecularReflectorShapeDesc d{};
+    std::memcpy(&d, desc, std::min<size_t>(desc->structSize, sizeof(d)));
     auto s = std::make_unique<SpecularReflectorShape_T>();
     s->owner = context;
     try {
-      buildShape(*context, *desc, *s);
+      buildShape(*context, d, *s);
     } catch (...) {
       if (s->cube.image.image) destroyReflectorCubeMap(context->gpu.device, s->cube);
       throw;
