@@ -45,7 +45,15 @@ void main() {
 
   HostInstance instance = instances[inInstance];
   vec3 baseColor = instance.baseColor.rgb * texture(baseColorTexture, inUv).rgb;
-  vec3 towardsMirror = normalize(inReflection - inVertex);
+  // V touching the mirror is its own reflection (|PV| = 0, the solver's
+  // touching case): V -> P then has no direction float can resolve, and
+  // normalize(0) is NaN or, on some drivers, huge (a triangle with its
+  // vertices on a mirror sphere reached 2e7 on lavapipe). V is then seen where
+  // it is, so it is shaded towards the eye.
+  vec3 toMirror = inReflection - inVertex;
+  float gap = length(toMirror);
+  vec3 towardsMirror = gap > 1.0e-6 * length(push.eye - inVertex) ? toMirror / gap
+                                                                   : normalize(push.eye - inVertex);
   // Two-sided, as the reference: the normal turned towards the ray it sends.
   vec3 n = normalize(inNormal);
   if (dot(n, towardsMirror) < 0.0) n = -n;
