@@ -14,14 +14,8 @@ specular_add_shaders(specular_shaders
   shadow_depth.vert
   forward_lit.vert
   forward_lit.frag
-  reflection_compact.comp
-  reflection_backface.vert
   reflection_fullscreen.vert
-  reflection_mask.frag
-  reflected_scene.vert
-  reflected_scene.frag
   reflector_surface.vert
-  reflection_composite.frag
   envmap_reflection.frag
   host/host_cube_build.comp
   host/host_transform.comp

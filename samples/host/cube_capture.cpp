@@ -1,4 +1,4 @@
-#include "reflection/envmap/cube_capture.h"
+#include "samples/host/cube_capture.h"
 
 #include <string>
 

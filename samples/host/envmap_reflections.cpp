@@ -1,4 +1,4 @@
-#include "reflection/envmap/envmap_reflections.h"
+#include "samples/host/envmap_reflections.h"
 
 #include <algorithm>
 #include <exception>

@@ -29,8 +29,8 @@
 #include "engine/render/frame_targets.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/scene/scene.h"
-#include "reflection/envmap/cube_capture.h"
-#include "reflection/envmap/reflector_setup.h"
+#include "samples/host/cube_capture.h"
+#include "samples/host/reflector_setup.h"
 
 namespace spec::reflection {
 

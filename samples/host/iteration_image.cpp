@@ -1,4 +1,4 @@
-#include "reflection/passes/iteration_image.h"
+#include "samples/host/iteration_image.h"
 
 #include <algorithm>
 #include <string>

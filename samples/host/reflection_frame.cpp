@@ -1,13 +1,17 @@
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 
 #include <chrono>
 #include <exception>
 
 #include "engine/base/error.h"
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/check.h"
 #include "engine/gpu/commands.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/scope_exit.h"
 #include "engine/render/frame_readback.h"
+#include "samples/host/world_vertices.h"
+#include "specular/reflections.h"
 
 namespace spec::reflection {
 
@@ -41,6 +45,75 @@ image::Mask reflectorMask(const scene::Scene& scene, const std::vector<uint32_t>
   return mask;
 }
 
+namespace {
+
+// The exact method through the public API, as render_host.h hosts it: the
+// module's context on this device, the solver settings, the reflectors.
+void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer& r,
+                 std::vector<ReflectorSetup> setups, const ReflectionRenderOptions& options) {
+  validateSolverOptions(options.solver);
+  if (options.solver.device == SolverDevice::Cpu)
+    fail("--cpu", "the exact method renders with the module's GPU solver only "
+                  "(`specular solve --cpu` runs the CPU twin)");
+  host::RenderHostOptions hostOptions;
+  hostOptions.solver = options.solver.kind == SolverKind::Rh06 ? SPECULAR_SOLVER_RH06
+                                                               : SPECULAR_SOLVER_ROBUST;
+  hostOptions.maxIterations = options.solver.maxIterations;
+  hostOptions.tolerancePixels = options.solver.tolerancePx;
+  hostOptions.meshCubeFaceSize = options.meshCubeFaceSize;
+  hostOptions.reflectors = std::move(setups);
+  r.exact = host::createRenderHost(ctx, pool, *r.renderer, *r.scene, hostOptions);
+  r.worldVertices = worldVertexLayout(*r.scene).count;
+  if (options.keepSolverResults)
+    for (size_t i = 0; i < r.exact.reflectors.size(); ++i)
+      r.solverResults.push_back(gpu::createBuffer(
+          ctx, std::max<size_t>(1, r.worldVertices) * sizeof(gpu_shared::SolverResult),
+          VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::Readback));
+  if (ctx.timestampValidBits != 0) {
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = SPECULAR_TIMESTAMP_COUNT;
+    VK_CHECK(vkCreateQueryPool(ctx.device, &info, nullptr, &r.timestamps));
+  }
+}
+
+// The module's four timestamps (start, solve done, compaction done, end) as
+// the passes they bound.
+std::vector<gpu::PassTime> exactPassTimes(const gpu::Context& ctx, const ReflectionRenderer& r) {
+  if (!r.timestamps) return {};
+  uint64_t ticks[SPECULAR_TIMESTAMP_COUNT];
+  VK_CHECK(vkGetQueryPoolResults(ctx.device, r.timestamps, 0, SPECULAR_TIMESTAMP_COUNT,
+                                 sizeof(ticks), ticks, sizeof(uint64_t),
+                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  const uint64_t mask =
+      ctx.timestampValidBits >= 64 ? ~0ull : (1ull << ctx.timestampValidBits) - 1;
+  const double period = ctx.properties.limits.timestampPeriod;
+  const char* names[] = {"solve", "compact", "reflection passes"};
+  std::vector<gpu::PassTime> times;
+  for (uint32_t i = 0; i + 1 < SPECULAR_TIMESTAMP_COUNT; ++i)
+    times.push_back({names[i], gpu::elapsedMilliseconds(ticks[i], ticks[i + 1], mask, period)});
+  return times;
+}
+
+// The hook body: the frame, then each reflector's results into its readback.
+void recordExact(VkCommandBuffer cmd, ReflectionRenderer& r, const scene::Camera& camera,
+                 const render::FrameTargets& targets, std::vector<VkDeviceSize>& written) {
+  if (r.timestamps) vkCmdResetQueryPool(cmd, r.timestamps, 0, SPECULAR_TIMESTAMP_COUNT);
+  host::recordRenderHost(cmd, r.exact, *r.renderer, camera, targets, 0, r.timestamps, 0);
+  written.assign(r.solverResults.size(), 0);
+  for (uint32_t i = 0; i < r.solverResults.size(); ++i) {
+    const SpecularResult result = specularCmdCopySolverResults(
+        r.exact.context, cmd, 0, i, r.solverResults[i].buffer, 0, &written[i]);
+    if (result != SPECULAR_SUCCESS)
+      fail("specularCmdCopySolverResults", specularResultName(result));
+    gpu::bufferBarrier(cmd, r.solverResults[i].buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                       VK_ACCESS_2_HOST_READ_BIT);
+  }
+}
+
+}  // namespace
+
 ReflectionRenderer createReflectionRenderer(const gpu::Context& ctx, VkCommandPool pool,
                                             const scene::Scene& scene,
                                             const ReflectionRenderOptions& options) {
@@ -53,21 +126,22 @@ ReflectionRenderer createReflectionRenderer(const gpu::Context& ctx, VkCommandPo
   r.gpuScene = std::make_unique<render::GpuScene>(render::uploadScene(ctx, pool, scene));
   r.renderer = std::make_unique<render::Renderer>(render::createRenderer(
       ctx, pool, *r.gpuScene, options.width, options.height, options.renderer));
-  if (options.method == ReflectionMethod::None) return r;
-  std::vector<ReflectorSetup> setups =
-      options.reflectors.empty() ? defaultReflectorSetups(scene, options.meshCubeFaceSize)
-                                 : options.reflectors;
-  if (options.method == ReflectionMethod::Exact)
-    r.exact = createExactReflections(ctx, pool, *r.renderer, scene, std::move(setups), options.solver,
-                                     options.keepSolverResults);
-  else
+  if (options.method == ReflectionMethod::Exact) {
+    createExact(ctx, pool, r, options.reflectors, options);
+  } else if (options.method == ReflectionMethod::EnvMap) {
+    std::vector<ReflectorSetup> setups =
+        options.reflectors.empty() ? defaultReflectorSetups(scene, options.meshCubeFaceSize)
+                                   : options.reflectors;
     r.envMap = createEnvMapReflections(ctx, pool, *r.gpuScene, r.renderer->targets,
                                        std::move(setups), options.envMap);
+  }
   return r;
 }
 
 void destroyReflectionRenderer(VkDevice device, ReflectionRenderer& r) {
-  if (r.exact.renderer) destroyExactReflections(device, r.exact);
+  if (r.exact.context) host::destroyRenderHost(r.exact);
+  for (gpu::Buffer& buffer : r.solverResults) gpu::destroyBuffer(device, buffer);
+  if (r.timestamps) vkDestroyQueryPool(device, r.timestamps, nullptr);
   if (r.envMap.scene) destroyEnvMapReflections(device, r.envMap);
   if (r.renderer) render::destroyRenderer(device, *r.renderer);
   if (r.gpuScene) render::destroyGpuScene(device, *r.gpuScene);
@@ -79,10 +153,10 @@ ReflectionFrame renderReflectionFrame(const gpu::Context& ctx, VkCommandPool poo
   const auto start = std::chrono::steady_clock::now();
   const VkExtent2D extent = r.renderer->targets.extent;
   std::vector<render::FrameHook> hooks;
+  std::vector<VkDeviceSize> written;
   if (r.method == ReflectionMethod::Exact) {
-    prepareExactReflections(r.exact, camera);
     hooks.push_back([&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
-      recordExactReflections(cmd, r.exact, targets);
+      recordExact(cmd, r, camera, targets, written);
     });
   } else if (r.method == ReflectionMethod::EnvMap) {
     prepareEnvMapReflections(r.envMap, camera, extent);
@@ -99,18 +173,27 @@ ReflectionFrame renderReflectionFrame(const gpu::Context& ctx, VkCommandPool poo
   frame.instanceIds = std::move(rendered.instanceIds);
   frame.reflectorMask = reflectorMask(*r.scene, frame.instanceIds, extent.width, extent.height);
   frame.passTimes = std::move(rendered.passTimes);
-  const std::vector<gpu::PassTime> own = r.method == ReflectionMethod::Exact
-                                             ? readExactPassTimes(ctx.device, r.exact)
-                                         : r.method == ReflectionMethod::EnvMap
-                                             ? readEnvMapPassTimes(ctx.device, r.envMap)
+  // Nothing on screen: the module recorded no pass worth naming.
+  const std::vector<gpu::PassTime> own =
+      r.method == ReflectionMethod::Exact
+          ? (r.exact.lastStats.reflectorsOnScreen > 0 ? exactPassTimes(ctx, r)
+                                                      : std::vector<gpu::PassTime>{})
+      : r.method == ReflectionMethod::EnvMap ? readEnvMapPassTimes(ctx.device, r.envMap)
                                              : std::vector<gpu::PassTime>{};
   frame.passTimes.insert(frame.passTimes.end(), own.begin(), own.end());
   frame.cpuMilliseconds = std::chrono::duration<double, std::milli>(prepared - start).count();
   frame.wallMilliseconds = std::chrono::duration<double, std::milli>(done - start).count();
   if (r.method == ReflectionMethod::Exact) {
-    collectExactResults(ctx.device, r.exact);
-    for (ExactReflector& x : r.exact.reflectors)
-      frame.solves.push_back({x.setup.surface.instance, x.onScreen, x.lastResults});
+    for (uint32_t i = 0; i < r.exact.reflectors.size(); ++i) {
+      ReflectorSolve& solve = frame.solves.emplace_back();
+      solve.instance = r.exact.reflectors[i].instance;
+      solve.onScreen = (r.exact.lastStats.reflectorsOnScreen > 0) &&
+                       (i < written.size() ? written[i] > 0 : true);
+      if (i >= written.size() || written[i] == 0) continue;
+      gpu::invalidateBuffer(ctx.device, r.solverResults[i]);
+      const auto* data = static_cast<const gpu_shared::SolverResult*>(r.solverResults[i].mapped);
+      solve.results.assign(data, data + written[i] / sizeof(gpu_shared::SolverResult));
+    }
   }
   return frame;
 }

@@ -1,14 +1,16 @@
 #pragma once
-// The host-facing API: render a scene by one reflection method and get the
-// picture, where the reflectors are, what each pass cost, and (exact method)
-// the solver's per-vertex answers.
+// A host-side convenience over engine/render and the public reflection API:
+// render a scene by one reflection method and get the picture, where the
+// reflectors are, what each pass cost, and (exact method) the solver's
+// per-vertex answers. The tool, the tests and the benchmarks use it.
 //
 //   ReflectionRenderer r = createReflectionRenderer(ctx, pool, scene, options);
 //   ReflectionFrame frame = renderReflectionFrame(ctx, pool, r, camera);  // many times
 //   destroyReflectionRenderer(ctx.device, r);
 //
 // Each frame is one command buffer: shadow, forward, then the method's hook
-// (exact_reflections.h or envmap_reflections.h), then readback.
+// (the exact method through include/specular/reflections.h as render_host.h
+// records it, or envmap_reflections.h), then readback.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -16,15 +18,17 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/gpu/buffer.h"
 #include "engine/gpu/timestamps.h"
 #include "engine/image/image.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/render/renderer.h"
 #include "engine/scene/scene.h"
-#include "reflection/envmap/envmap_reflections.h"
-#include "reflection/envmap/reflector_setup.h"
-#include "reflection/passes/exact_reflections.h"
+#include "samples/host/envmap_reflections.h"
+#include "samples/host/reflector_setup.h"
+#include "samples/host/render_host.h"
 #include "reflection/solver/solver_options.h"
+#include "shared/solver_types.h"
 
 namespace spec::gpu {
 struct Context;
@@ -43,7 +47,7 @@ struct ReflectionRenderOptions {
   uint32_t width = 512;
   uint32_t height = 512;
   ReflectionMethod method = ReflectionMethod::Exact;
-  SolverOptions solver;             // Exact
+  SolverOptions solver;             // Exact (device Gpu only: the module solves on the GPU)
   EnvMapOptions envMap;             // EnvMap
   render::RendererOptions renderer;  // the main view's shadows
   std::vector<ReflectorSetup> reflectors;  // empty: defaultReflectorSetups(scene, meshCubeFaceSize)
@@ -64,7 +68,7 @@ struct ReflectionFrame {
   image::Mask reflectorMask;          // 1 where a reflector is the visible surface
   std::vector<uint32_t> instanceIds;  // instance index + 1 per pixel, 0: background
   std::vector<gpu::PassTime> passTimes;  // renderer's passes, then the method's own
-  double cpuMilliseconds = 0.0;       // CPU work before recording (the CPU solve)
+  double cpuMilliseconds = 0.0;       // CPU work before recording (the method's preparation)
   double wallMilliseconds = 0.0;      // prepare + record + submit + wait + readback
   std::vector<ReflectorSolve> solves;  // Exact only
 };
@@ -76,12 +80,16 @@ struct ReflectionRenderer {
   ReflectionMethod method = ReflectionMethod::None;
   std::unique_ptr<render::GpuScene> gpuScene;
   std::unique_ptr<render::Renderer> renderer;
-  ExactReflections exact;    // when method is Exact
+  host::RenderHost exact;    // when method is Exact: the module's context and objects
+  std::vector<gpu::Buffer> solverResults;  // Exact, keepSolverResults: per reflector, readback
+  uint32_t worldVertices = 0;              // Exact: the results' length
+  VkQueryPool timestamps = VK_NULL_HANDLE;  // Exact: the module's timestamps (when the queue has them)
   EnvMapReflections envMap;  // when method is EnvMap
 };
 
 // Uploads `scene` (which must outlive the result) and builds the method's
-// passes. Throws spec::Error for bad sizes, options or scene data.
+// passes. Throws spec::Error for bad sizes, options or scene data, and
+// ("--cpu: ...") for SolverDevice::Cpu with the exact method.
 ReflectionRenderer createReflectionRenderer(const gpu::Context& ctx, VkCommandPool pool,
                                             const scene::Scene& scene,
                                             const ReflectionRenderOptions& options);

@@ -1,4 +1,4 @@
-#include "reflection/envmap/reflector_setup.h"
+#include "samples/host/reflector_setup.h"
 
 #include <algorithm>
 #include <limits>

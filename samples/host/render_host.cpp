@@ -13,6 +13,7 @@
 #include "engine/scene/camera.h"
 #include "reflection/shape/ellipsoid_transform.h"
 #include "reflection/shape/reflector_surface.h"
+#include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::host {
 namespace {
@@ -76,28 +77,58 @@ SpecularMesh registerMesh(SpecularContext context, const render::GpuScene& gpuSc
   return mesh;
 }
 
+// A world-space plane n . (P - O) <= w (O: `origin`) carried by `m`: normals
+// by the inverse transpose, the offset from the point O + w n.
+glm::vec4 transformClip(const glm::vec4& clip, const glm::vec3& origin, const glm::mat4& m) {
+  const glm::vec3 n(clip);
+  if (n == glm::vec3(0.0f)) return glm::vec4(0.0f);
+  const glm::vec3 to = glm::normalize(glm::transpose(glm::inverse(glm::mat3(m))) * n);
+  const glm::vec3 o = glm::vec3(m * glm::vec4(origin, 1.0f));
+  const glm::vec3 onPlane = glm::vec3(m * glm::vec4(origin + clip.w * n, 1.0f));
+  return glm::vec4(to, glm::dot(to, onPlane - o));
+}
+
+// The setup of a reflector the scene marks, without the CPU cube map the
+// module builds itself on the GPU: an analytic one clipped to its mesh's
+// bounds (an open bowl), a mesh one around its centre O.
+reflection::ReflectorSetup defaultSetup(const scene::Scene& scene,
+                                        const reflection::ReflectorSurface& surface) {
+  reflection::ReflectorModel model;
+  if (surface.shape == scene::ReflectorShape::Mesh) {
+    model.evaluation = reflection::ReflectorEvaluation::CubeMap;
+    model.origin = surface.center;
+  } else {
+    model = reflection::analyticReflector(surface.ellipsoid, surface.center);
+  }
+  return reflection::reflectorSetup(scene, surface, std::move(model));
+}
+
 // The reflector's shape in its instance's own space.
 SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
                                    SpecularContext context, const scene::Scene& scene,
-                                   const reflection::ReflectorSurface& surface,
-                                   SpecularMesh mesh, uint32_t cubeFaceSize) {
-  const glm::mat4& toWorld = scene.instances[surface.instance].transform;
+                                   const reflection::ReflectorSetup& setup, SpecularMesh mesh,
+                                   uint32_t cubeFaceSize) {
+  const reflection::ReflectorModel& model = setup.model;
+  const glm::mat4& toWorld = scene.instances[setup.surface.instance].transform;
   const glm::mat4 toObject = glm::inverse(toWorld);
   SpecularReflectorShapeDesc desc{SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC,
                                   sizeof(SpecularReflectorShapeDesc)};
-  const glm::vec3 origin = glm::vec3(toObject * glm::vec4(surface.center, 1.0f));
+  const glm::vec3 origin = glm::vec3(toObject * glm::vec4(model.origin, 1.0f));
   std::memcpy(desc.origin, glm::value_ptr(origin), sizeof(desc.origin));
+  desc.concave = model.side == reflection::MirrorSide::Inside ? VK_TRUE : VK_FALSE;
   SpecularReflectorShape shape = nullptr;
-  if (surface.shape != scene::ReflectorShape::Mesh) {
-    const reflection::Ellipsoid own = reflection::transformEllipsoid(surface.ellipsoid, toObject);
+  if (model.evaluation != reflection::ReflectorEvaluation::CubeMap) {
+    const reflection::Ellipsoid own = reflection::transformEllipsoid(model.ellipsoid, toObject);
     desc.kind = SPECULAR_REFLECTOR_ELLIPSOID;
     std::memcpy(desc.center, glm::value_ptr(own.center), sizeof(desc.center));
     std::memcpy(desc.radii, glm::value_ptr(own.radii), sizeof(desc.radii));
     std::memcpy(desc.axes, glm::value_ptr(own.axes), sizeof(desc.axes));
+    const glm::vec4 clip = transformClip(model.clip, model.origin, toObject);
+    std::memcpy(desc.clipPlane, glm::value_ptr(clip), sizeof(desc.clipPlane));
     check(specularCreateReflectorShape(context, &desc, &shape), "specularCreateReflectorShape");
     return shape;
   }
-  const scene::Mesh& m = scene.meshes[scene.instances[surface.instance].mesh];
+  const scene::Mesh& m = scene.meshes[scene.instances[setup.surface.instance].mesh];
   std::vector<float> positions, normals;
   for (const scene::Vertex& v : m.vertices) {
     positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
@@ -105,7 +136,7 @@ SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
   }
   desc.kind = SPECULAR_REFLECTOR_MESH;
   desc.mesh = mesh;
-  desc.cubeFaceSize = cubeFaceSize;
+  desc.cubeFaceSize = model.cubeMap ? model.cubeMap->faceSize : cubeFaceSize;
   desc.cpuPositions = positions.data();
   desc.cpuNormals = normals.data();
   desc.cpuIndices = m.indices.data();
@@ -158,11 +189,18 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
       instance.material = material(gpuScene, scene.instances[i].material);
       host.instances.push_back(instance);
     }
-    for (const reflection::ReflectorSurface& surface : reflection::findReflectors(scene)) {
-      const uint32_t i = surface.instance;
+    std::vector<reflection::ReflectorSetup> setups = options.reflectors;
+    if (setups.empty())
+      for (const reflection::ReflectorSurface& surface : reflection::findReflectors(scene))
+        setups.push_back(defaultSetup(scene, surface));
+    for (const reflection::ReflectorSetup& setup : setups) {
+      const uint32_t i = setup.surface.instance;
+      if (i >= scene.instances.size())
+        fail("reflector instance " + std::to_string(i),
+             "out of range (" + std::to_string(scene.instances.size()) + " instances)");
       SpecularMesh mesh = host.meshes[scene.instances[i].mesh];
       if (!mesh) fail("reflector instance " + std::to_string(i), "has no triangles");
-      host.shapes.push_back(createShape(ctx, pool, host.context, scene, surface, mesh,
+      host.shapes.push_back(createShape(ctx, pool, host.context, scene, setup, mesh,
                                         options.meshCubeFaceSize));
       SpecularReflector reflector{};
       reflector.shape = host.shapes.back();

@@ -21,6 +21,7 @@
 
 #include "engine/render/renderer.h"
 #include "engine/scene/scene.h"
+#include "samples/host/reflector_setup.h"
 #include "specular/reflections.h"
 
 namespace spec::gpu {
@@ -38,6 +39,10 @@ struct RenderHostOptions {
   VkFormat colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // engine/render's colour target
   // ID_IMAGE: the renderer's instance ids (exact); DEPTH: its depth buffer.
   SpecularMaskSource maskSource = SPECULAR_MASK_SOURCE_ID_IMAGE;
+  // The reflectors and how each is solved (e.g. a concave bowl's inner sphere);
+  // empty: every reflector the scene marks, an analytic one clipped to its
+  // mesh's bounds. A setup's CPU cube map is not used, only its face size.
+  std::vector<reflection::ReflectorSetup> reflectors;
 };
 
 struct RenderHost {

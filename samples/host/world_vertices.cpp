@@ -1,4 +1,4 @@
-#include "reflection/passes/world_vertices.h"
+#include "samples/host/world_vertices.h"
 
 #include <limits>
 #include <string>

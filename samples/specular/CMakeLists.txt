@@ -17,4 +17,4 @@ add_executable(specular
 )
 target_link_libraries(specular PRIVATE
   specular_scene specular_image specular_gpu specular_render specular_reference specular_solver
-  specular_reflection_passes specular_envmap PkgConfig::STB)
+  specular_reflection_frame specular_envmap PkgConfig::STB)

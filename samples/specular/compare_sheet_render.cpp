@@ -5,7 +5,7 @@
 #include "engine/image/compare.h"
 #include "engine/image/png_io.h"
 #include "engine/image/tonemap.h"
-#include "reflection/passes/iteration_image.h"
+#include "samples/host/iteration_image.h"
 #include "samples/specular/compare_sheet.h"
 #include "samples/specular/render_methods.h"
 

@@ -3,7 +3,7 @@
 // the Embree reference of one view, measures both methods against the reference
 // over the reflector, and writes the comparison sheet.
 #include "engine/scene/scene.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 #include "samples/specular/arguments.h"
 #include "samples/specular/gpu_session.h"
 #include "samples/specular/output_options.h"

@@ -80,6 +80,9 @@ int runRender(const std::vector<std::string>& argv) {
   if (compare && lowerExtension(output.imagePath) != ".png")
     throw UsageError("--out " + output.imagePath + ": --compare writes a .png sheet");
   if (compare && output.maskPath) throw UsageError("--out-mask: --compare writes the sheet only; drop --out-mask");
+  // The renderer reaches the module through its public API, which solves on
+  // the GPU only; the CPU twin stays with `solve`.
+  if (args.has("--cpu")) throw UsageError("--cpu: render solves on the GPU only; `specular solve --cpu` runs the CPU twin");
   reflection::ReflectionRenderOptions options;
   options.width = size.x;
   options.height = size.y;

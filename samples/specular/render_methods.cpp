@@ -17,7 +17,7 @@ RenderOutput renderRaster(GpuSession& gpu, const scene::Scene& scene, const scen
     totalMs += pass.milliseconds;
   }
   std::printf("gpu total %-23s %9.3f ms\n", "", totalMs);
-  if (frame.cpuMilliseconds > 0.0) std::printf("cpu solve %-23s %9.3f ms\n", "", frame.cpuMilliseconds);
+  if (frame.cpuMilliseconds > 0.0) std::printf("cpu prepare %-21s %9.3f ms\n", "", frame.cpuMilliseconds);
   std::printf("frame wall time %-17s %9.3f ms\n", "", frame.wallMilliseconds);
   return {std::move(frame.image), std::move(frame.instanceIds), std::move(frame.solves)};
 }

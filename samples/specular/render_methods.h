@@ -6,7 +6,7 @@
 #include "engine/gpu/timestamps.h"
 #include "engine/image/image.h"
 #include "engine/scene/scene.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 #include "samples/specular/arguments.h"
 #include "samples/specular/gpu_session.h"
 

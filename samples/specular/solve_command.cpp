@@ -30,6 +30,7 @@ const char* kSolveHelp =
     "%s"
     "  --size WxH             the image the accuracy is measured in (default 512x512)\n"
     "%s"
+    "  --cpu                  run the solver's C++ twin instead of the compute shader\n"
     "  --out FILE.csv         where to write the rows (required)\n"
     "  --validate             enable the Khronos validation layer with synchronization\n"
     "                         validation; any message fails the command\n"
@@ -94,7 +95,8 @@ int runSolve(const std::vector<std::string>& argv) {
   requireExtension({"--out", *out}, {".csv"});
   checkOutputPaths({{"--out", *out}});
   const glm::uvec2 size = args.size("--size", 8192).value_or(glm::uvec2(512, 512));
-  const reflection::SolverOptions options = solverOptionsFromArguments(args);
+  reflection::SolverOptions options = solverOptionsFromArguments(args);
+  if (args.has("--cpu")) options.device = reflection::SolverDevice::Cpu;
   args.integer("--device", 0, 64);
 
   const scene::Scene scene = loadSceneFromArguments(args);

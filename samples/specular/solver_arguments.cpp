@@ -18,8 +18,7 @@ std::string solverOptionsHelp() {
          "  --tolerance PX         stop once a step moves the reflection less than PX pixels,\n"
          "                         (0, 100] (default " +
          tolerance +
-         ")\n"
-         "  --cpu                  run the solver's C++ twin instead of the compute shader\n";
+         ")\n";
 }
 
 reflection::SolverOptions solverOptionsFromArguments(const Arguments& args) {
@@ -30,7 +29,6 @@ reflection::SolverOptions solverOptionsFromArguments(const Arguments& args) {
     if (*tolerance <= 0.0f) throw UsageError("--tolerance " + *args.text("--tolerance") + ": must be positive");
     options.tolerancePx = *tolerance;
   }
-  options.device = args.has("--cpu") ? reflection::SolverDevice::Cpu : reflection::SolverDevice::Gpu;
   return options;
 }
 

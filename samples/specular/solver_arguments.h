@@ -1,6 +1,8 @@
 #pragma once
 // The solver options shared by `render --method exact` and `solve`:
-//   --solver robust|rh06  --max-iterations N  --tolerance PX  --cpu
+//   --solver robust|rh06  --max-iterations N  --tolerance PX
+// (`solve --cpu`, the CPU twin, is solve's own: the renderer solves through
+// the module's public API, on the GPU only.)
 #include <string>
 #include <vector>
 

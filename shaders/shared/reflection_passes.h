@@ -1,7 +1,7 @@
 #ifndef SPECULAR_SHARED_REFLECTION_PASSES_H
 #define SPECULAR_SHARED_REFLECTION_PASSES_H
-// Layouts and binding numbers shared by the reflection passes (reflection/passes,
-// reflection/envmap) and their shaders. std430, no implicit padding.
+// Layouts and binding numbers shared by the environment-map baseline (samples/host)
+// and its shaders (one constant also by reflection/api). std430, no implicit padding.
 #include "shared/compat.h"
 
 SPEC_SHARED_BEGIN

@@ -8,7 +8,7 @@ specular_add_test(specular_api_tests
     api_requirements_test.cpp
     api_test_host.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
-  LIBS specular_render_host specular_reflection_passes specular_reference specular_image
+  LIBS specular_render_host specular_reflection_frame specular_reference specular_image
        specular_test_support
 )
 target_include_directories(specular_api_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -11,7 +11,7 @@
 #include "engine/gpu/commands.h"
 #include "engine/image/compare.h"
 #include "engine/scene/procedural.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/api/api_test_host.h"
 #include "tests/passes/passes_scenes.h"

@@ -9,7 +9,7 @@ specular_add_test(specular_passes_tests
     passes_scenes.cpp
     pixel_masks.cpp
     tolerances.cpp
-  LIBS specular_reflection_passes specular_reference specular_image specular_test_support
+  LIBS specular_reflection_frame specular_reference specular_image specular_test_support
        nlohmann_json::nlohmann_json
 )
 target_include_directories(specular_passes_tests PRIVATE ${PROJECT_SOURCE_DIR})
@@ -18,4 +18,4 @@ target_compile_definitions(specular_passes_tests PRIVATE
 
 # Not a test: median frame time of each method on the built-in scene.
 add_executable(specular_passes_timing frame_timing.cpp)
-target_link_libraries(specular_passes_timing PRIVATE specular_reflection_passes specular_scene)
+target_link_libraries(specular_passes_timing PRIVATE specular_reflection_frame specular_scene)

@@ -17,8 +17,8 @@
 #include "engine/gpu/context.h"
 #include "engine/scene/builtin_scene.h"
 #include "engine/image/png_io.h"
-#include "reflection/passes/iteration_image.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/iteration_image.h"
+#include "samples/host/reflection_frame.h"
 
 namespace {
 

@@ -12,8 +12,8 @@
 #include "engine/image/compare.h"
 #include "engine/render/gpu_scene.h"
 #include "engine/scene/procedural.h"
-#include "reflection/envmap/cube_capture.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/cube_capture.h"
+#include "samples/host/reflection_frame.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/passes/tolerances.h"
 #include "tests/support/gpu_test.h"
@@ -84,26 +84,19 @@ TEST_F(PassesGpuTest, OffScreenReflectorCostsNothing) {
   EXPECT_EQ(difference.maxError, 0.0);
 }
 
-TEST_F(PassesGpuTest, CpuTwinMatchesComputePass) {
+// The exact method reaches the module through its public API, which solves on
+// the GPU only (the CPU twin is checked against the compute pass in
+// tests/reflection/solver): asking for the CPU twin is refused by name.
+TEST_F(PassesGpuTest, CpuSolverIsRefusedByName) {
   const TestScene t = contactScene();
   SolverOptions cpu;
   cpu.device = SolverDevice::Cpu;
-  const ReflectionFrame onCpu = render(t, ReflectionMethod::Exact, 128, cpu);
-  const ReflectionFrame onGpu = render(t, ReflectionMethod::Exact, 128);
-  ASSERT_EQ(onCpu.solves.size(), 1u);
-  ASSERT_EQ(onGpu.solves.size(), 1u);
-  ASSERT_EQ(onCpu.solves[0].results.size(), onGpu.solves[0].results.size());
-  size_t sameStatus = 0;
-  for (size_t i = 0; i < onCpu.solves[0].results.size(); ++i)
-    sameStatus += onCpu.solves[0].results[i].status == onGpu.solves[0].results[i].status;
-  EXPECT_GE(double(sameStatus), 0.999 * double(onCpu.solves[0].results.size()));
-  image::CompareOptions compare;
-  compare.mask = &onGpu.reflectorMask;
-  const image::CompareResult difference = image::compareImages(onCpu.image, onGpu.image, compare);
-  std::printf("CPU twin vs compute pass: %s\n", image::formatCompareText(difference).c_str());
-  EXPECT_LE(difference.meanAbsError, cpuTwinMeanAbsErrorMax());
-  spec::testing::writeTestImageOnFailure("cpu", onCpu.image);
-  spec::testing::writeTestImageOnFailure("gpu", onGpu.image);
+  try {
+    render(t, ReflectionMethod::Exact, 64, cpu);
+    FAIL() << "the CPU solver was accepted";
+  } catch (const spec::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("--cpu"), std::string::npos) << error.what();
+  }
 }
 
 // With one iteration and a tiny tolerance nothing converges: the compaction

@@ -10,7 +10,7 @@
 
 #include "engine/image/compare.h"
 #include "engine/image/png_io.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/passes/pixel_masks.h"

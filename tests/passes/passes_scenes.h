@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/scene/scene.h"
-#include "reflection/envmap/reflector_setup.h"
+#include "samples/host/reflector_setup.h"
 
 namespace spec::passes_test {
 

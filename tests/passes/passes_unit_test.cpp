@@ -5,11 +5,11 @@
 #include "engine/base/error.h"
 #include "engine/scene/camera.h"
 #include "engine/scene/procedural.h"
-#include "reflection/envmap/cube_capture.h"
-#include "reflection/envmap/reflector_setup.h"
-#include "reflection/passes/iteration_image.h"
-#include "reflection/passes/reflection_frame.h"
-#include "reflection/passes/world_vertices.h"
+#include "samples/host/cube_capture.h"
+#include "samples/host/reflector_setup.h"
+#include "samples/host/iteration_image.h"
+#include "samples/host/reflection_frame.h"
+#include "samples/host/world_vertices.h"
 #include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::passes_test {

@@ -53,7 +53,6 @@ Tolerances loadTolerances() {
   return t;
 }
 
-double cpuTwinMeanAbsErrorMax() { return valueAt(readFile(), "cpu_twin_mae_max"); }
 
 double passGuardBound(const std::string& name) {
   return valueAt(readFile(), "pass_guards/" + name);

@@ -23,7 +23,5 @@ SceneTolerance sceneTolerance(const std::string& scene);
 // A bound of the tests that each need one pass (pass_guard_test.cpp), under
 // "pass_guards" in the file.
 double passGuardBound(const std::string& name);
-// MAE between the exact images solved by the CPU twin and by the compute pass.
-double cpuTwinMeanAbsErrorMax();
 
 }  // namespace spec::passes_test

@@ -6,6 +6,6 @@ specular_add_test(specular_robustness_tests
     parallax_test.cpp
     touching_triangle_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
-  LIBS specular_reflection_passes specular_reference specular_image specular_test_support
+  LIBS specular_reflection_frame specular_reference specular_image specular_test_support
 )
 target_include_directories(specular_robustness_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,7 @@
 
 #include "engine/image/compare.h"
 #include "engine/scene/builtin_scene.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/support/exporter_meshes.h"

@@ -11,7 +11,7 @@
 
 #include "engine/scene/procedural.h"
 #include "engine/scene/scene_builder.h"
-#include "reflection/passes/reflection_frame.h"
+#include "samples/host/reflection_frame.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
