@@ -1,6 +1,6 @@
 // The reflection passes on lavapipe, with validation: the cube capture's
-// orientation, the on-screen test's promise, the CPU twin against the compute
-// pass, dropping unconverged triangles, the parallax variant and bad options.
+// orientation, the on-screen test's promise, the CPU solver refused by name,
+// dropping unconverged triangles, the parallax variant and bad options.
 #include <algorithm>
 #include <cstdio>
 

@@ -32,6 +32,9 @@ TEST(SpecularCli, HelpDescribesEveryRenderOption) {
   for (const char* option : {"--scene", "--size", "--eye", "--target", "--up", "--fov", "--camera", "--out",
                              "--out-mask", "--method", "--validate", "--device", "--exposure", "--tonemap"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
+  EXPECT_EQ(run.out.find("--cpu"), std::string::npos) << "--cpu is solve's alone";
+  const CliRun solve = runCli({"solve", "--help"});
+  EXPECT_NE(solve.out.find("--cpu"), std::string::npos);
   const CliRun top = runCli({"--help"});
   EXPECT_EQ(top.exitCode, 0);
   for (const char* command : {"render", "solve", "compare"}) EXPECT_NE(top.out.find(command), std::string::npos);
@@ -88,6 +91,8 @@ TEST(SpecularCli, NonsenseOptionValuesAreUsageErrors) {
       {{"render", "--compare", "--out", folder + "/sheet.exr"}, "--out"},
       {{"render", "--compare", "--size", "8192x64", "--out", out}, "--size 8192x64"},
       {{"render", "--compare", "--out-mask", folder + "/m.png", "--out", out}, "--out-mask"},
+      // The renderer solves through the module's API, on the GPU only.
+      {{"render", "--cpu", "--out", out}, "solve --cpu"},
       {{"solve", "--out", folder + "/rows.txt"}, "--out " + folder + "/rows.txt"},
       {{"compare", "a.exr", "b.exr", "--out-diff", folder + "/d.exr"}, "--out-diff " + folder + "/d.exr"},
   };
