@@ -58,17 +58,6 @@ float similarityScale(const glm::mat4& m, const std::string& name) {
   return scale;
 }
 
-// An open reflector's plane n . (P - O) <= w carried from object to world
-// space: normals by the inverse transpose, the offset from the point O + w n.
-glm::vec4 worldClip(const glm::vec4& clip, const glm::vec3& origin, const glm::mat4& objectToWorld) {
-  const glm::vec3 n(clip);
-  if (n == glm::vec3(0.0f)) return glm::vec4(0.0f);
-  const glm::vec3 worldN = glm::normalize(glm::transpose(glm::inverse(glm::mat3(objectToWorld))) * n);
-  const glm::vec3 worldO = glm::vec3(objectToWorld * glm::vec4(origin, 1.0f));
-  const glm::vec3 onPlane = glm::vec3(objectToWorld * glm::vec4(origin + clip.w * n, 1.0f));
-  return glm::vec4(worldN, glm::dot(worldN, onPlane - worldO));
-}
-
 // False when the sphere lies entirely outside one clip plane of
 // `viewProjection` (Vulkan clip space, 0 <= z <= w).
 bool sphereOnScreen(const glm::mat4& viewProjection, const glm::vec3& center, float radius) {
@@ -196,7 +185,7 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
       }
       model = analyticReflector(world, glm::vec3(objectToWorld * glm::vec4(x.shape->origin, 1.0f)),
                                 x.shape->side);
-      model.clip = worldClip(x.shape->model.clip, x.shape->origin, objectToWorld);
+      model.clip = transformClipPlane(x.shape->model.clip, x.shape->origin, objectToWorld);
       center = world.center;
       radius = std::max({world.radii.x, world.radii.y, world.radii.z});
     }

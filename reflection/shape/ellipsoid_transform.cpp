@@ -29,4 +29,14 @@ Ellipsoid transformEllipsoid(const Ellipsoid& e, const glm::mat4& m) {
   return out;
 }
 
+glm::vec4 transformClipPlane(const glm::vec4& clip, const glm::vec3& origin,
+                             const glm::mat4& transform) {
+  const glm::vec3 n(clip);
+  if (n == glm::vec3(0.0f)) return glm::vec4(0.0f);
+  const glm::vec3 moved = glm::normalize(glm::transpose(glm::inverse(glm::mat3(transform))) * n);
+  const glm::vec3 o = glm::vec3(transform * glm::vec4(origin, 1.0f));
+  const glm::vec3 onPlane = glm::vec3(transform * glm::vec4(origin + clip.w * n, 1.0f));
+  return glm::vec4(moved, glm::dot(moved, onPlane - o));
+}
+
 }  // namespace spec::reflection

@@ -15,4 +15,10 @@ namespace spec::reflection {
 // decomposition this project does not do).
 Ellipsoid transformEllipsoid(const Ellipsoid& ellipsoid, const glm::mat4& transform);
 
+// An open reflector's clip plane n . (P - origin) <= w (xyz: n, unit or zero;
+// w) moved by the same kind of transform: n by the inverse transpose, the
+// offset from the point origin + w n. A zero n (no clip) stays zero.
+glm::vec4 transformClipPlane(const glm::vec4& clip, const glm::vec3& origin,
+                             const glm::mat4& transform);
+
 }  // namespace spec::reflection

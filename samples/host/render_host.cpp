@@ -77,17 +77,6 @@ SpecularMesh registerMesh(SpecularContext context, const render::GpuScene& gpuSc
   return mesh;
 }
 
-// A world-space plane n . (P - O) <= w (O: `origin`) carried by `m`: normals
-// by the inverse transpose, the offset from the point O + w n.
-glm::vec4 transformClip(const glm::vec4& clip, const glm::vec3& origin, const glm::mat4& m) {
-  const glm::vec3 n(clip);
-  if (n == glm::vec3(0.0f)) return glm::vec4(0.0f);
-  const glm::vec3 to = glm::normalize(glm::transpose(glm::inverse(glm::mat3(m))) * n);
-  const glm::vec3 o = glm::vec3(m * glm::vec4(origin, 1.0f));
-  const glm::vec3 onPlane = glm::vec3(m * glm::vec4(origin + clip.w * n, 1.0f));
-  return glm::vec4(to, glm::dot(to, onPlane - o));
-}
-
 // The setup of a reflector the scene marks, without the CPU cube map the
 // module builds itself on the GPU: an analytic one clipped to its mesh's
 // bounds (an open bowl), a mesh one around its centre O.
@@ -123,7 +112,7 @@ SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
     std::memcpy(desc.center, glm::value_ptr(own.center), sizeof(desc.center));
     std::memcpy(desc.radii, glm::value_ptr(own.radii), sizeof(desc.radii));
     std::memcpy(desc.axes, glm::value_ptr(own.axes), sizeof(desc.axes));
-    const glm::vec4 clip = transformClip(model.clip, model.origin, toObject);
+    const glm::vec4 clip = reflection::transformClipPlane(model.clip, model.origin, toObject);
     std::memcpy(desc.clipPlane, glm::value_ptr(clip), sizeof(desc.clipPlane));
     check(specularCreateReflectorShape(context, &desc, &shape), "specularCreateReflectorShape");
     return shape;

@@ -1,6 +1,8 @@
 // The API's boundary: the version, the requirements query (only what is used,
 // formats checked), and calls that must be refused with a result code and one
 // log line instead of a crash.
+#include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -138,6 +140,17 @@ TEST_F(ApiBoundaryTest, MisuseOfALiveContextIsRefused) {
   SpecularReflectorShape reflector = nullptr;
   EXPECT_EQ(specularCreateReflectorShape(context, &shape, &reflector), SPECULAR_ERROR_NOT_STAR_SHAPED);
   EXPECT_NE(log.back().find("outside"), std::string::npos) << log.back();
+  // An open reflector's clip plane needs a unit normal.
+  shape.origin[0] = 0.0f;
+  shape.clipPlane[1] = 2.0f;
+  EXPECT_EQ(specularCreateReflectorShape(context, &shape, &reflector), SPECULAR_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(log.back().find("clipPlane"), std::string::npos) << log.back();
+  // A host compiled against 0.1.0 has no clipPlane: whatever lies beyond its
+  // structSize is not read.
+  shape.structSize = offsetof(SpecularReflectorShapeDesc, clipPlane);
+  shape.clipPlane[1] = std::nanf("");
+  ASSERT_EQ(specularCreateReflectorShape(context, &shape, &reflector), SPECULAR_SUCCESS);
+  specularDestroyReflectorShape(context, reflector);
 
   specularDestroyMesh(context, handle);
   specularDestroyMesh(context, handle);  // twice: ignored

@@ -1,5 +1,7 @@
-// The CPU parts of the reflection passes: world-vertex numbering, the on-screen
-// test, method names, the iteration image and the cube-face cameras.
+// The CPU parts of the host-side reflection code: world-vertex numbering, the
+// on-screen test, method names, the iteration image, the cube-face cameras and
+// an open reflector's clip plane carried between spaces.
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "engine/base/error.h"
@@ -10,6 +12,7 @@
 #include "samples/host/iteration_image.h"
 #include "samples/host/reflection_frame.h"
 #include "samples/host/world_vertices.h"
+#include "reflection/shape/ellipsoid_transform.h"
 #include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::passes_test {
@@ -27,6 +30,32 @@ scene::Scene twoBoxes() {
     s.instances.push_back(instance);
   }
   return s;
+}
+
+// The host hands an open bowl's clip plane to the module in the bowl's own
+// space, and the module carries it back to world space every frame: points on,
+// inside and beyond the plane keep their side under a non-uniform scale, a turn
+// and a move, and the round trip returns the plane.
+TEST(ClipPlane, FollowsItsReflectorThroughAnAffineTransform) {
+  const glm::vec3 origin(0.2f, 1.0f, -0.3f);
+  const glm::vec4 clip(glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)), 0.4f);
+  const glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(3.0f, -1.0f, 2.0f)) *
+                      glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(0.0f, 1.0f, 0.0f)) *
+                      glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.5f, 1.5f));
+  const glm::vec4 moved = transformClipPlane(clip, origin, m);
+  EXPECT_NEAR(glm::length(glm::vec3(moved)), 1.0f, 1e-5f);
+  const glm::vec3 movedOrigin = glm::vec3(m * glm::vec4(origin, 1.0f));
+  const glm::vec3 side = glm::normalize(glm::cross(glm::vec3(clip), glm::vec3(0.0f, 0.0f, 1.0f)));
+  for (float along : {-0.3f, 0.0f, 0.3f}) {
+    const glm::vec3 p = origin + (clip.w + along) * glm::vec3(clip) + 0.8f * side;
+    const float before = glm::dot(glm::vec3(clip), p - origin) - clip.w;
+    const float after = glm::dot(glm::vec3(moved), glm::vec3(m * glm::vec4(p, 1.0f)) - movedOrigin) - moved.w;
+    if (along == 0.0f) EXPECT_NEAR(after, 0.0f, 1e-5f);
+    else EXPECT_EQ(before > 0.0f, after > 0.0f) << along;
+  }
+  const glm::vec4 back = transformClipPlane(moved, movedOrigin, glm::inverse(m));
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(back[i], clip[i], 1e-5f) << i;
+  EXPECT_EQ(transformClipPlane(glm::vec4(0.0f, 0.0f, 0.0f, 0.3f), origin, m), glm::vec4(0.0f));
 }
 
 TEST(WorldVertices, InstancesOfOneMeshGetTheirOwnRanges) {
