@@ -1,6 +1,6 @@
 # The public host API (include/specular/reflections.h) through engine/render
 # as its host (samples/host): requirements, misuse, pictures against the
-# module's built-in path and the Embree reference, frames in flight, formats.
+# tool's renderer and the Embree reference, frames in flight, formats.
 specular_add_test(specular_api_tests
   SOURCES
     api_frame_test.cpp

@@ -1,7 +1,9 @@
 // The public API recorded into engine/render's frames (samples/host): the
-// same picture as the module's built-in path, moving objects and reflectors
-// against the Embree reference of each frame, two frames in flight, and a
-// colour target in another format with the mask from the host's depth.
+// same picture as the tool's renderer (samples/host/reflection_frame, itself
+// a host of the API since the built-in passes were removed), moving objects
+// and reflectors against the Embree reference of each frame, two frames in
+// flight, and a colour target in another format with the mask from the host's
+// depth.
 #include <cstdio>
 #include <algorithm>
 #include <cstring>
@@ -61,9 +63,10 @@ TEST_F(ApiFrameTest, MatchesTheBuiltInExactPath) {
               same.meanAbsError, same.shareOverThreshold,
               static_cast<unsigned long long>(same.pixelCount), unreflected.meanAbsError);
   EXPECT_GT(same.pixelCount, 1000u);
-  // The two differ only in how the reflected depth is normalised (|PV| over
-  // the scene diagonal against |PV| / (|PV| + reflector radius)), which can
-  // flip a near tie between two reflected surfaces.
+  // Since the built-in passes were removed, renderWithReflections is itself a
+  // host of the API (samples/host/reflection_frame), with the scene's setups
+  // passed explicitly: measured 0. The bound is the one of the old comparison
+  // (the two normalised the reflected depth differently).
   EXPECT_LT(same.meanAbsError, 0.002);
   EXPECT_LT(same.shareOverThreshold, 0.01);
   // And the reflection is really there: without it the mirror is far darker.
@@ -111,10 +114,10 @@ TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheBuiltInPath) {
               expected.size(), converged, double(worst));
   EXPECT_GE(double(sameStatus), 0.999 * double(expected.size()));
   EXPECT_GT(converged, expected.size() / 4);
-  // The same kernel from positions transformed on the GPU instead of the CPU
-  // (float rounding): the iteration may stop elsewhere within its 0.25 px
-  // tolerance, which is about 5 mm at this 4 m distance and 128 px over 40
-  // degrees. Measured: 1.9e-4.
+  // Both are the API now (measured 0). Against the removed built-in path,
+  // whose positions were transformed on the CPU (float rounding), the
+  // iteration could stop elsewhere within its 0.25 px tolerance, about 5 mm at
+  // this 4 m distance and 128 px over 40 degrees: measured 1.9e-4.
   EXPECT_LT(worst, 2e-3f);
   gpu::destroyBuffer(device(), copy);
   destroyTestHost(device(), host);
