@@ -185,6 +185,7 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
       }
       model = analyticReflector(world, glm::vec3(objectToWorld * glm::vec4(x.shape->origin, 1.0f)),
                                 x.shape->side);
+      model.clip = transformClipPlane(x.shape->model.clip, x.shape->origin, objectToWorld);
       center = world.center;
       radius = std::max({world.radii.x, world.radii.y, world.radii.z});
     }
