@@ -33,7 +33,7 @@ void captureLog(SpecularLogLevel, const char* message, void*) {
   logCapture().last = message;
 }
 
-void check(SpecularResult result, const char* call) {
+void check(SpecularResult result, const std::string& call) {
   if (result == SPECULAR_SUCCESS) return;
   std::string line;
   {
@@ -100,6 +100,8 @@ SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
   const reflection::ReflectorModel& model = setup.model;
   const glm::mat4& toWorld = scene.instances[setup.surface.instance].transform;
   const glm::mat4 toObject = glm::inverse(toWorld);
+  // A shape the module refuses (not star-shaped, say) is the scene's instance's fault.
+  const std::string& reflectorName = scene.instances[setup.surface.instance].name;
   SpecularReflectorShapeDesc desc{SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC,
                                   sizeof(SpecularReflectorShapeDesc)};
   const glm::vec3 origin = glm::vec3(toObject * glm::vec4(model.origin, 1.0f));
@@ -114,7 +116,7 @@ SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
     std::memcpy(desc.axes, glm::value_ptr(own.axes), sizeof(desc.axes));
     const glm::vec4 clip = reflection::transformClipPlane(model.clip, model.origin, toObject);
     std::memcpy(desc.clipPlane, glm::value_ptr(clip), sizeof(desc.clipPlane));
-    check(specularCreateReflectorShape(context, &desc, &shape), "specularCreateReflectorShape");
+    check(specularCreateReflectorShape(context, &desc, &shape), reflectorName);
     return shape;
   }
   const scene::Mesh& m = scene.meshes[scene.instances[setup.surface.instance].mesh];
@@ -134,7 +136,7 @@ SpecularReflectorShape createShape(const gpu::Context& ctx, VkCommandPool pool,
     desc.uploadCommandBuffer = cmd;
     result = specularCreateReflectorShape(context, &desc, &shape);
   });
-  check(result, "specularCreateReflectorShape");
+  check(result, reflectorName);
   return shape;
 }
 
