@@ -1,6 +1,6 @@
 // The public API recorded into engine/render's frames (samples/host): the
-// same picture as the tool's renderer (samples/host/reflection_frame, itself
-// a host of the API since the built-in passes were removed), moving objects
+// picture against the Embree reference, the solver's answers against the CPU
+// twin, moving objects
 // and reflectors against the Embree reference of each frame, two frames in
 // flight, and a colour target in another format with the mask from the host's
 // depth.
@@ -16,7 +16,9 @@
 #include "engine/gpu/commands.h"
 #include "engine/image/compare.h"
 #include "engine/render/frame_readback.h"
+#include "reflection/solver/scene_solve.h"
 #include "samples/host/reflection_frame.h"
+#include "samples/host/world_vertices.h"
 #include "reflection/reference/reference_renderer.h"
 #include "tests/api/api_test_host.h"
 #include "tests/passes/passes_scenes.h"
@@ -41,13 +43,11 @@ reference::ReferenceResult referenceOf(const scene::Scene& scene, const scene::C
 
 glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
 
-TEST_F(ApiFrameTest, MatchesTheBuiltInExactPath) {
+TEST_F(ApiFrameTest, ExactFrameMatchesTheReference) {
   const passes_test::TestScene t = passes_test::contactScene();
   reflection::ReflectionRenderOptions options;
   options.width = options.height = kSize;
   options.reflectors = t.reflectors;
-  const reflection::ReflectionFrame builtIn =
-      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
   options.method = reflection::ReflectionMethod::None;
   const reflection::ReflectionFrame none =
       reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
@@ -55,36 +55,40 @@ TEST_F(ApiFrameTest, MatchesTheBuiltInExactPath) {
   TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
   const Frame frame = renderFrame(ctx(), commandPool(), host, t.camera);
   destroyTestHost(device(), host);
+  const reference::ReferenceResult expected = referenceOf(t.scene, t.camera);
 
-  const image::Mask mirror = idMask(frame.instanceIds, kMirror);
-  const image::CompareResult same = compareOn(frame.image, builtIn.image, mirror);
-  const image::CompareResult unreflected = compareOn(frame.image, none.image, mirror);
-  std::printf("api vs built-in: mean %.5f, over threshold %.4f of %llu; vs none: mean %.4f\n",
-              same.meanAbsError, same.shareOverThreshold,
-              static_cast<unsigned long long>(same.pixelCount), unreflected.meanAbsError);
-  EXPECT_GT(same.pixelCount, 1000u);
-  // Since the built-in passes were removed, renderWithReflections is itself a
-  // host of the API (samples/host/reflection_frame), with the scene's setups
-  // passed explicitly: measured 0. The bound is the one of the old comparison
-  // (the two normalised the reflected depth differently).
-  EXPECT_LT(same.meanAbsError, 0.002);
-  EXPECT_LT(same.shareOverThreshold, 0.01);
-  // And the reflection is really there: without it the mirror is far darker.
-  EXPECT_GT(unreflected.meanAbsError, 0.05);
+  const image::Mask mirror = both(idMask(frame.instanceIds, kMirror), idMask(expected.instanceIds, kMirror));
+  const image::CompareResult error = compareOn(frame.image, expected.image, mirror);
+  const image::CompareResult unreflected = compareOn(none.image, expected.image, mirror);
+  std::printf("api vs reference: mean %.5f, over threshold %.4f of %llu; method none: mean %.4f\n",
+              error.meanAbsError, error.shareOverThreshold,
+              static_cast<unsigned long long>(error.pixelCount), unreflected.meanAbsError);
+  EXPECT_GT(error.pixelCount, 1000u);
+  // Measured 0.0033 mean on lavapipe at 128x128 (method none: 0.25); the
+  // bound is about 1.5x, for the +-1 px edge differences between SIMD widths.
+  EXPECT_LT(error.meanAbsError, 0.005);
+  EXPECT_LT(error.meanAbsError, 0.1 * unreflected.meanAbsError);
 }
 
 // The solver's answers copied out by specularCmdCopySolverResults follow the
-// documented numbering (instance after instance, mesh order) and agree with
-// the built-in path's, P in world space.
-TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheBuiltInPath) {
+// documented numbering (instance after instance, mesh order, P in world
+// space) and agree with the CPU twin's (reflection/solver's solveScene, the
+// same solver source compiled as C++ over positions transformed on the CPU).
+TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheCpuTwin) {
   const passes_test::TestScene t = passes_test::contactScene();
-  reflection::ReflectionRenderOptions options;
-  options.width = options.height = kSize;
-  options.reflectors = t.reflectors;
-  const reflection::ReflectionFrame builtIn =
-      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
-  ASSERT_EQ(builtIn.solves.size(), 1u);
-  const std::vector<gpu_shared::SolverResult>& expected = builtIn.solves[0].results;
+  reflection::SolverOptions cpu;
+  cpu.device = reflection::SolverDevice::Cpu;
+  const reflection::SceneSolve twin = reflection::solveScene(t.scene, t.camera, kSize, kSize, cpu);
+  const reflection::WorldVertexLayout layout = reflection::worldVertexLayout(t.scene);
+  // The copy holds every world vertex; the twin every vertex but the mirror's own.
+  std::vector<gpu_shared::SolverResult> expected(layout.count);
+  std::vector<bool> solvedByTwin(layout.count, false);
+  for (const reflection::VertexReflection& v : twin.vertices) {
+    const uint32_t index = layout.instanceBase.at(v.instance) + v.vertex;
+    expected.at(index).pointLength = glm::vec4(v.point, v.pathLength);
+    expected[index].status = uint32_t(v.status);
+    solvedByTwin[index] = true;
+  }
 
   TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
   gpu::Buffer copy = gpu::createBuffer(ctx(), expected.size() * sizeof(gpu_shared::SolverResult), 0,
@@ -104,21 +108,25 @@ TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheBuiltInPath) {
   const auto* got = static_cast<const gpu_shared::SolverResult*>(copy.mapped);
   size_t sameStatus = 0, converged = 0;
   float worst = 0.0f;
+  size_t compared = 0;
   for (size_t i = 0; i < expected.size(); ++i) {
+    if (!solvedByTwin[i]) continue;
+    ++compared;
     sameStatus += got[i].status == expected[i].status;
     if (got[i].status != SPEC_SOLVER_CONVERGED || expected[i].status != SPEC_SOLVER_CONVERGED) continue;
     ++converged;
     worst = std::max(worst, glm::length(glm::vec3(got[i].pointLength) - glm::vec3(expected[i].pointLength)));
   }
   std::printf("results: %zu of %zu same status, %zu converged, worst |dP| %.2e\n", sameStatus,
-              expected.size(), converged, double(worst));
-  EXPECT_GE(double(sameStatus), 0.999 * double(expected.size()));
-  EXPECT_GT(converged, expected.size() / 4);
-  // Both are the API now (measured 0). Against the removed built-in path,
-  // whose positions were transformed on the CPU (float rounding), the
-  // iteration could stop elsewhere within its 0.25 px tolerance, about 5 mm at
-  // this 4 m distance and 128 px over 40 degrees: measured 1.9e-4.
-  EXPECT_LT(worst, 2e-3f);
+              compared, converged, double(worst));
+  EXPECT_GT(compared, expected.size() / 2);
+  EXPECT_GE(double(sameStatus), 0.999 * double(compared));
+  EXPECT_GT(converged, compared / 4);
+  // The twin's positions are transformed on the CPU, the module's on the GPU
+  // (float rounding differs), so the iteration may stop elsewhere within its
+  // 0.25 px tolerance: about 5 mm at this 4 m distance and 128 px over 40
+  // degrees.
+  EXPECT_LT(worst, 5e-3f);
   gpu::destroyBuffer(device(), copy);
   destroyTestHost(device(), host);
 }

@@ -29,22 +29,19 @@ image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance) {
   return api_test::idMask(ids, instance, kSize);
 }
 
-TEST_F(ApiMeshReflectorTest, TeapotMatchesTheBuiltInPathAndFollowsItsOwnMotion) {
+TEST_F(ApiMeshReflectorTest, TeapotMatchesTheReferenceAndFollowsItsOwnMotion) {
   const passes_test::TestScene t = passes_test::teapotScene();
-  reflection::ReflectionRenderOptions options;
-  options.width = options.height = kSize;
-  options.reflectors = t.reflectors;
-  const reflection::ReflectionFrame builtIn =
-      reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
-
   TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
   const Frame still = renderFrame(ctx(), commandPool(), host, t.camera);
-  const image::Mask body = idMask(still.instanceIds, kBody);
-  const image::CompareResult same = compareOn(still.image, builtIn.image, body);
-  std::printf("teapot, api vs built-in: mean %.5f over %llu pixels\n", same.meanAbsError,
-              static_cast<unsigned long long>(same.pixelCount));
-  EXPECT_GT(same.pixelCount, 500u);
-  EXPECT_LT(same.meanAbsError, 0.002);
+  const reference::ReferenceResult stillExpected = referenceOf(t.scene, t.camera, kSize);
+  const image::Mask body = both(idMask(still.instanceIds, kBody), idMask(stillExpected.instanceIds, kBody));
+  const image::CompareResult stillError = compareOn(still.image, stillExpected.image, body);
+  std::printf("teapot vs its reference: mean %.5f over %llu pixels\n", stillError.meanAbsError,
+              static_cast<unsigned long long>(stillError.pixelCount));
+  EXPECT_GT(stillError.pixelCount, 500u);
+  // Measured 0.0121 on lavapipe at 128x128: mostly the red box, 12 triangles
+  // whose far corners have no reflection, so whole triangles are dropped.
+  EXPECT_LT(stillError.meanAbsError, 0.018);
 
   // The whole teapot turned by 35 degrees about its axis and slid: its body
   // (the reflector) is solved in its own space through the same cube map.
