@@ -12,6 +12,7 @@ add_library(specular_gpu
   image.cpp
   image_transfer.cpp
   memory.cpp
+  memory_pool.cpp
   pipeline.cpp
   sampler.cpp
   shader_module.cpp

@@ -42,14 +42,17 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
   info.size = size;
   info.usage = usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &result.buffer));
+  result.source.callbacks = ctx.allocationCallbacks;
+  VK_CHECK(vkCreateBuffer(ctx.device, &info, ctx.allocationCallbacks, &result.buffer));
   try {
     VkMemoryRequirements requirements;
     vkGetBufferMemoryRequirements(ctx.device, result.buffer, &requirements);
-    result.memory = allocateMemory(ctx, requirements, domain);
-    VK_CHECK(vkBindBufferMemory(ctx.device, result.buffer, result.memory, 0));
-    if (domain != MemoryDomain::DeviceLocal)
-      VK_CHECK(vkMapMemory(ctx.device, result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped));
+    const ResourceMemory memory =
+        allocateResourceMemory(ctx, requirements, domain, domain != MemoryDomain::DeviceLocal);
+    result.memory = memory.memory;
+    result.source = memory.source;
+    result.mapped = memory.mapped;
+    VK_CHECK(vkBindBufferMemory(ctx.device, result.buffer, result.memory, memory.offset));
   } catch (...) {
     destroyBuffer(ctx.device, result);
     throw;
@@ -58,8 +61,8 @@ Buffer createBuffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags us
 }
 
 void destroyBuffer(VkDevice device, Buffer& buffer) {
-  if (buffer.buffer) vkDestroyBuffer(device, buffer.buffer, nullptr);
-  if (buffer.memory) vkFreeMemory(device, buffer.memory, nullptr);  // unmaps implicitly
+  if (buffer.buffer) vkDestroyBuffer(device, buffer.buffer, buffer.source.callbacks);
+  if (buffer.memory) freeResourceMemory(device, buffer.memory, buffer.source);
   buffer = {};
 }
 

@@ -16,8 +16,10 @@ struct Buffer {
   void* mapped = nullptr;  // non-null for Upload and Readback
   VkDeviceSize size = 0;
   MemoryDomain domain = MemoryDomain::DeviceLocal;
+  MemorySource source;  // memory: its own, or a pool's range (at some offset)
 };
 
+// Memory from ctx.memoryPool when set; objects with ctx.allocationCallbacks.
 // Every buffer also gets TRANSFER_SRC and TRANSFER_DST usage, so that
 // uploadToBuffer and readBuffer always work on it. Throws spec::Error for a
 // zero size.

@@ -16,6 +16,8 @@
 
 namespace spec::gpu {
 
+class MemoryPool;
+
 struct ContextOptions {
   bool validation = false;  // VK_LAYER_KHRONOS_validation + debug messenger
   // Also the layer's synchronization checks (implies validation).
@@ -41,6 +43,14 @@ struct Context {
   std::unique_ptr<ValidationLog> validationLog;  // null when validation is off
 
   bool ownsDevice = true;  // false for wrapped host handles: destroyContext leaves them alone
+
+  // Optional, not owned: when set, buffers and images are sub-allocated from
+  // this pool instead of one allocation each (memory_pool.h).
+  MemoryPool* memoryPool = nullptr;
+  // Optional, not owned: the host's callbacks, passed to every vkCreate* /
+  // vkDestroy* / vkAllocateMemory / vkFreeMemory the helpers make from this
+  // context (the objects remember them for their destroy calls).
+  const VkAllocationCallbacks* allocationCallbacks = nullptr;
 };
 
 // Creates instance, device and queue; throws spec::Error when no device fits,

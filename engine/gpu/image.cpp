@@ -69,17 +69,23 @@ Image createImage(const Context& ctx, const ImageShape& shape, const char* calle
   info.usage = shape.usage;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image.image));
+  const VkAllocationCallbacks* callbacks = ctx.allocationCallbacks;
+  image.source.callbacks = callbacks;
+  VK_CHECK(vkCreateImage(ctx.device, &info, callbacks, &image.image));
   try {
     VkMemoryRequirements requirements;
     vkGetImageMemoryRequirements(ctx.device, image.image, &requirements);
-    image.memory = allocateMemory(ctx, requirements, MemoryDomain::DeviceLocal);
-    VK_CHECK(vkBindImageMemory(ctx.device, image.image, image.memory, 0));
+    const ResourceMemory memory =
+        allocateResourceMemory(ctx, requirements, MemoryDomain::DeviceLocal, false);
+    image.memory = memory.memory;
+    image.source = memory.source;
+    VK_CHECK(vkBindImageMemory(ctx.device, image.image, image.memory, memory.offset));
     image.view = createImageView(ctx.device, image.image, shape.viewType, shape.format,
-                                 shape.aspect, 0, shape.layers, 0, shape.mips);
+                                 shape.aspect, 0, shape.layers, 0, shape.mips, callbacks);
     if (shape.aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
       image.depthView = createImageView(ctx.device, image.image, shape.viewType, shape.format,
-                                        VK_IMAGE_ASPECT_DEPTH_BIT, 0, shape.layers, 0, shape.mips);
+                                        VK_IMAGE_ASPECT_DEPTH_BIT, 0, shape.layers, 0, shape.mips,
+                                        callbacks);
   } catch (...) {
     destroyImage(ctx.device, image);
     throw;
@@ -123,23 +129,25 @@ Image createCubeImage(const Context& ctx, uint32_t faceSize, VkFormat format,
 }
 
 void destroyImage(VkDevice device, Image& image) {
-  if (image.depthView) vkDestroyImageView(device, image.depthView, nullptr);
-  if (image.view) vkDestroyImageView(device, image.view, nullptr);
-  if (image.image) vkDestroyImage(device, image.image, nullptr);
-  if (image.memory) vkFreeMemory(device, image.memory, nullptr);
+  const VkAllocationCallbacks* callbacks = image.source.callbacks;
+  if (image.depthView) vkDestroyImageView(device, image.depthView, callbacks);
+  if (image.view) vkDestroyImageView(device, image.view, callbacks);
+  if (image.image) vkDestroyImage(device, image.image, callbacks);
+  if (image.memory) freeResourceMemory(device, image.memory, image.source);
   image = {};
 }
 
 VkImageView createImageView(VkDevice device, VkImage image, VkImageViewType type, VkFormat format,
                             VkImageAspectFlags aspect, uint32_t baseLayer, uint32_t layerCount,
-                            uint32_t baseMip, uint32_t mipCount) {
+                            uint32_t baseMip, uint32_t mipCount,
+                            const VkAllocationCallbacks* callbacks) {
   VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   info.image = image;
   info.viewType = type;
   info.format = format;
   info.subresourceRange = {aspect, baseMip, mipCount, baseLayer, layerCount};
   VkImageView view = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateImageView(device, &info, nullptr, &view));
+  VK_CHECK(vkCreateImageView(device, &info, callbacks, &view));
   return view;
 }
 

@@ -1,10 +1,13 @@
 #pragma once
 // Images: 2D colour targets and textures, depth-stencil targets (with a
 // depth-only view for sampling, e.g. shadow maps and back-face depth) and cube
-// maps. Each image owns its memory and its default view; destroyImage frees all.
+// maps. Each image owns its memory (or a range of ctx.memoryPool) and its
+// default view, created with ctx.allocationCallbacks; destroyImage frees all.
 #include <cstdint>
 
 #include <vulkan/vulkan.h>
+
+#include "engine/gpu/memory.h"
 
 namespace spec::gpu {
 
@@ -20,6 +23,7 @@ struct Image {
   uint32_t layers = 1;  // 6 for cube maps
   uint32_t mips = 1;
   VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;  // every aspect of the format
+  MemorySource source;  // memory: its own, or a pool's range; the callbacks of its objects
 };
 
 // A 2D colour image. TRANSFER_SRC and TRANSFER_DST are added to `usage` so
@@ -46,7 +50,8 @@ void destroyImage(VkDevice device, Image& image);
 // mip, ...). The caller destroys it with vkDestroyImageView.
 VkImageView createImageView(VkDevice device, VkImage image, VkImageViewType type, VkFormat format,
                             VkImageAspectFlags aspect, uint32_t baseLayer = 0,
-                            uint32_t layerCount = 1, uint32_t baseMip = 0, uint32_t mipCount = 1);
+                            uint32_t layerCount = 1, uint32_t baseMip = 0, uint32_t mipCount = 1,
+                            const VkAllocationCallbacks* callbacks = nullptr);
 
 // Bytes per texel of `aspect` of `format` as vkCmdCopyImageToBuffer packs it
 // (the depth aspect of D32_SFLOAT_S8_UINT is 4, its stencil aspect 1); throws

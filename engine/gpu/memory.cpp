@@ -35,8 +35,8 @@ const char* memoryDomainName(MemoryDomain domain) {
   return "unknown";
 }
 
-VkDeviceMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& requirements,
-                              MemoryDomain domain) {
+uint32_t memoryTypeFor(const Context& ctx, const VkMemoryRequirements& requirements,
+                       MemoryDomain domain) {
   VkMemoryPropertyFlags required = 0;
   VkMemoryPropertyFlags preferred = 0;
   switch (domain) {
@@ -59,13 +59,49 @@ VkDeviceMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& re
   if (type == UINT32_MAX)
     fail(std::string("memory domain ") + memoryDomainName(domain),
          "no memory type fits (type bits " + std::to_string(requirements.memoryTypeBits) + ")");
+  return type;
+}
 
+VkDeviceMemory allocateMemory(const Context& ctx, const VkMemoryRequirements& requirements,
+                              MemoryDomain domain) {
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = requirements.size;
-  info.memoryTypeIndex = type;
+  info.memoryTypeIndex = memoryTypeFor(ctx, requirements, domain);
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(ctx.device, &info, nullptr, &memory));
+  VK_CHECK(vkAllocateMemory(ctx.device, &info, ctx.allocationCallbacks, &memory));
   return memory;
+}
+
+ResourceMemory allocateResourceMemory(const Context& ctx, const VkMemoryRequirements& requirements,
+                                      MemoryDomain domain, bool mapped) {
+  ResourceMemory result;
+  result.source.callbacks = ctx.allocationCallbacks;
+  if (ctx.memoryPool) {
+    result.source.pool = ctx.memoryPool;
+    result.source.range =
+        ctx.memoryPool->allocate(requirements, memoryTypeFor(ctx, requirements, domain), mapped);
+    result.memory = result.source.range.memory;
+    result.offset = result.source.range.offset;
+    result.mapped = result.source.range.mapped;
+    return result;
+  }
+  result.memory = allocateMemory(ctx, requirements, domain);
+  if (mapped) {
+    const VkResult mapResult =
+        vkMapMemory(ctx.device, result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped);
+    if (mapResult != VK_SUCCESS) {
+      vkFreeMemory(ctx.device, result.memory, ctx.allocationCallbacks);
+      failVkCall(mapResult, "vkMapMemory", __FILE__, __LINE__);
+    }
+  }
+  return result;
+}
+
+void freeResourceMemory(VkDevice device, VkDeviceMemory memory, const MemorySource& source) {
+  if (source.pool)
+    source.pool->free(source.range);
+  else if (memory)
+    vkFreeMemory(device, memory, source.callbacks);  // unmaps implicitly
 }
 
 }  // namespace spec::gpu

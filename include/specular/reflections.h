@@ -299,13 +299,24 @@ typedef struct SpecularContextDesc {
   uint32_t maxIterations; /* 1 to 1000; 0: 24 */
   float tolerancePixels;  /* stop when a step moves P less than this, in (0, 100]; 0: 0.25 */
 
-  /* Device memory: the module is to allocate blocks of this many bytes and
-   * sub-allocate its buffers and images from them (0: 64 MiB); see the
-   * version 0.1 limits at specularCreateContext. */
+  /* Device memory: the module allocates blocks of this many bytes (0: 64 MiB)
+   * per memory type and sub-allocates its buffers and images from them
+   * (honouring alignment and bufferImageGranularity); a resource larger than a
+   * block gets one of its own, freed with it. Blocks are returned to the
+   * device at specularDestroyContext. */
   VkDeviceSize memoryBlockSize;
 
   PFN_specularLog log; /* optional */
   void* logUserData;
+
+  /* Fields added after version 0.1 (an older host's structSize ends before
+   * them: they read as zero, their default). */
+
+  /* The most bytes of device memory the module holds in all its blocks; 0: no
+   * limit but the device's. A buffer or image that would exceed it fails with
+   * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
+   * its size (see "Errors"). */
+  VkDeviceSize deviceMemoryBudget;
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan
@@ -542,6 +553,13 @@ typedef struct SpecularFrameStats {
   uint32_t structSize;
   uint32_t reflectorsOnScreen; /* reflectors whose bounds met the view, solved and drawn */
   uint32_t solvedVertices;     /* world vertices solved (all reflectors) */
+
+  /* Fields added after version 0.1 (written only when structSize holds them):
+   * the context's device memory after this frame. */
+  uint32_t memoryAllocateCalls; /* vkAllocateMemory calls since specularCreateContext */
+  uint32_t memoryBlocks;        /* device-memory blocks held now */
+  VkDeviceSize memoryBlockBytes; /* bytes in those blocks */
+  VkDeviceSize memoryUsedBytes;  /* bytes of them sub-allocated to live buffers and images */
 } SpecularFrameStats;
 
 /* Records the whole method for one frame into `commandBuffer` (outside any

@@ -1,12 +1,15 @@
 // specularCreateContext / specularDestroyContext: the module on the host's
 // device. Nothing is recorded or submitted here; the stand-in images are
 // cleared by the first recorded frame.
+#include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <exception>
 #include <memory>
 #include <string>
 
 #include "engine/gpu/image.h"
+#include "engine/gpu/memory_pool.h"
 #include "engine/gpu/sampler.h"
 #include "engine/gpu/scope_exit.h"
 #include "reflection/api/api_errors.h"
@@ -19,11 +22,13 @@ namespace spec::reflection::api {
 namespace {
 
 constexpr uint32_t kMaxFramesInFlight = 8;
+// The size of version 0.1's SpecularContextDesc: fields after it are optional.
+constexpr uint32_t kContextDescSize01 = offsetof(SpecularContextDesc, deviceMemoryBudget);
 
 SpecularContextDesc readDesc(const SpecularContextDesc* in) {
-  checkStruct(in, SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc), "desc");
-  SpecularContextDesc desc{};
-  std::memcpy(&desc, in, sizeof(desc));
+  checkStruct(in, SPECULAR_STRUCT_TYPE_CONTEXT_DESC, kContextDescSize01, "desc");
+  SpecularContextDesc desc{};  // fields beyond the host's structSize stay zero
+  std::memcpy(&desc, in, std::min<size_t>(in->structSize, sizeof(desc)));
   if (SPECULAR_VERSION_MAJOR(desc.headerVersion) != SPECULAR_VERSION_MAJOR(SPECULAR_HEADER_VERSION) ||
       SPECULAR_VERSION_MINOR(desc.headerVersion) > SPECULAR_VERSION_MINOR(SPECULAR_HEADER_VERSION))
     apiFail(SPECULAR_ERROR_STRUCT_VERSION,
@@ -100,14 +105,18 @@ gpu::Context hostContext(const SpecularContextDesc& desc) {
                                                    std::to_string(desc.queueFamilyIndex) +
                                                    " lacks graphics or compute");
   ctx.timestampValidBits = list[desc.queueFamilyIndex].timestampValidBits;
+  ctx.allocationCallbacks = desc.allocationCallbacks;
   return ctx;
 }
 
 void createStandIns(SpecularContext_T& c) {
-  c.white = gpu::createImage2D(c.gpu, {1, 1}, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT);
-  c.noShadows = gpu::createDepthStencilImage(
-      c.gpu, {1, 1}, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-      kBackDepthFormat);
+  allocating("the context's 1x1 stand-in images", [&] {
+    c.white =
+        gpu::createImage2D(c.gpu, {1, 1}, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT);
+    c.noShadows = gpu::createDepthStencilImage(
+        c.gpu, {1, 1}, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+        kBackDepthFormat);
+  });
   c.noShadowsArrayView = gpu::createImageView(c.gpu.device, c.noShadows.image,
                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY, kBackDepthFormat,
                                               VK_IMAGE_ASPECT_DEPTH_BIT);
@@ -157,7 +166,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
   PFN_specularLog log = nullptr;
   void* user = nullptr;
   if (desc && desc->sType == SPECULAR_STRUCT_TYPE_CONTEXT_DESC &&
-      desc->structSize >= sizeof(SpecularContextDesc)) {
+      desc->structSize >= kContextDescSize01) {
     log = desc->log;
     user = desc->logUserData;
   }
@@ -176,6 +185,13 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
               check.missing);
     c->depthStencilFormat = check.depthStencilFormat;
     c->gpu = hostContext(c->desc);
+    spec::gpu::MemoryPoolOptions memory;
+    memory.blockSize = c->desc.memoryBlockSize;
+    memory.budget = c->desc.deviceMemoryBudget;
+    memory.allocationCallbacks = c->desc.allocationCallbacks;
+    c->memoryPool = std::make_unique<spec::gpu::MemoryPool>(
+        c->gpu.device, c->gpu.properties, c->gpu.memoryProperties, memory);
+    c->gpu.memoryPool = c->memoryPool.get();
     spec::gpu::ScopeExit cleanup([&] {
       if (std::uncaught_exceptions() > 0) destroyContextObjects(*c);
     });

@@ -56,6 +56,16 @@ SpecularResult guarded(PFN_specularLog log, void* userData, const char* call,
   return result;
 }
 
+void allocating(const std::string& what, const std::function<void()>& allocate) {
+  try {
+    allocate();
+  } catch (const Error& error) {
+    const std::string message = error.what();
+    if (message.find("VK_ERROR_OUT_OF_DEVICE_MEMORY") == std::string::npos) throw;
+    apiFail(SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY, what + ": " + message);
+  }
+}
+
 void checkStruct(const void* desc, SpecularStructType type, uint32_t minimumSize, const char* name) {
   if (!desc) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, std::string(name) + " is null");
   struct Head {

@@ -21,6 +21,12 @@ struct ApiError {
 SpecularResult guarded(PFN_specularLog log, void* userData, const char* call,
                        const std::function<void()>& body);
 
+// Runs `allocate`; a device-memory failure in it (the context's budget, or
+// vkAllocateMemory's VK_ERROR_OUT_OF_DEVICE_MEMORY) becomes
+// SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY with a message that starts with `what`
+// (which names the resource and its size).
+void allocating(const std::string& what, const std::function<void()>& allocate);
+
 // Checks sType and structSize of a description struct.
 void checkStruct(const void* desc, SpecularStructType type, uint32_t minimumSize, const char* name);
 

@@ -13,6 +13,7 @@
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/image.h"
+#include "engine/gpu/memory_pool.h"
 #include "reflection/solver/reflector_model.h"
 #include "reflection/solver/solver_options.h"
 #include "reflection/solver/solver_pass.h"
@@ -98,6 +99,8 @@ struct Pipelines {
 
 struct SpecularContext_T {
   SpecularContextDesc desc{};
+  // Every buffer and image of the context is a range of its blocks (gpu.memoryPool).
+  std::unique_ptr<spec::gpu::MemoryPool> memoryPool;
   spec::gpu::Context gpu;  // the host's handles, not owned
   spec::reflection::SolverOptions solver;
   VkFormat depthStencilFormat = VK_FORMAT_UNDEFINED;

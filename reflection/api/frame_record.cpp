@@ -1,6 +1,7 @@
 // specularRecordFrame and specularCmdCopySolverResults: the GPU half, recorded
 // into the host's command buffer from a FramePlan (see frame_plan.h).
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <string>
 
@@ -308,6 +309,17 @@ class Recorder {
   VkCommandBuffer cmd_;
 };
 
+// The size of version 0.1's SpecularFrameStats: fields after it are optional.
+constexpr uint32_t kFrameStatsSize01 = offsetof(SpecularFrameStats, memoryAllocateCalls);
+
+void writeMemoryStats(const SpecularContext_T& c, SpecularFrameStats& stats) {
+  const gpu::MemoryPoolStats memory = c.memoryPool->stats();
+  stats.memoryAllocateCalls = memory.allocateCalls;
+  stats.memoryBlocks = memory.liveBlocks;
+  stats.memoryBlockBytes = memory.blockBytes;
+  stats.memoryUsedBytes = memory.usedBytes;
+}
+
 // The slot's previous frame has finished: what waited for it goes now.
 void beginSlot(SpecularContext_T& c, uint32_t slotIndex) {
   const uint32_t bit = 1u << slotIndex;
@@ -338,7 +350,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     if (!commandBuffer) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer is null");
     checkStruct(frame, SPECULAR_STRUCT_TYPE_FRAME_DESC, sizeof(SpecularFrameDesc), "frame");
     if (stats)
-      checkStruct(stats, SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats), "stats");
+      checkStruct(stats, SPECULAR_STRUCT_TYPE_FRAME_STATS, kFrameStatsSize01, "stats");
     FramePlan plan = planFrame(*context, *frame);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
@@ -355,6 +367,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     if (stats) {
       stats->reflectorsOnScreen = onScreen;
       stats->solvedVertices = onScreen * plan.worldVertices;
+      if (stats->structSize >= sizeof(SpecularFrameStats)) writeMemoryStats(*context, *stats);
     }
   });
 }

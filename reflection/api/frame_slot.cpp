@@ -1,9 +1,11 @@
 #include "reflection/api/frame_slot.h"
 
 #include <algorithm>
+#include <string>
 
 #include "engine/gpu/check.h"
 #include "engine/gpu/descriptors.h"
+#include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "shared/host_api.h"
 #include "shared/render_types.h"
@@ -16,12 +18,21 @@ namespace {
 // Grows `buffer` to hold `bytes` (with headroom, so a scene that grows slowly
 // does not reallocate every frame). Empty arrays still get 16 bytes: Vulkan has
 // no empty buffers, and a descriptor needs one.
+// A storage buffer beyond maxStorageBufferRange could not be bound: refused
+// by its size, as a scene too large for the device.
 void ensureBuffer(const gpu::Context& ctx, gpu::Buffer& buffer, VkDeviceSize bytes,
-                  VkBufferUsageFlags usage, gpu::MemoryDomain domain) {
+                  VkBufferUsageFlags usage, gpu::MemoryDomain domain, const std::string& what) {
   bytes = std::max<VkDeviceSize>(bytes, 16);
   if (buffer.buffer && buffer.size >= bytes) return;
   if (buffer.buffer) gpu::destroyBuffer(ctx.device, buffer);
-  buffer = gpu::createBuffer(ctx, bytes + bytes / 2, usage, domain);
+  const VkDeviceSize range = ctx.properties.limits.maxStorageBufferRange;
+  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && bytes > range)
+    apiFail(SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY,
+            what + " (" + std::to_string(bytes) + " bytes) exceed the device's maxStorageBufferRange (" +
+                std::to_string(range) + " bytes): the frame has too many vertices or indices");
+  allocating(what + " (" + std::to_string(bytes) + " bytes)", [&] {
+    buffer = gpu::createBuffer(ctx, std::min(bytes + bytes / 2, std::max(range, bytes)), usage, domain);
+  });
 }
 
 void destroyImages(VkDevice device, FrameSlot& slot) {
@@ -41,42 +52,61 @@ void destroyReflector(VkDevice device, SlotReflector& r) {
 void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNeeds& needs) {
   const gpu::Context& ctx = c.gpu;
   const VkDevice device = ctx.device;
+  const std::string name = "frame slot " + std::to_string(&slot - c.slots.data());
+  // A failure below (out of memory) leaves the slot unrecorded and its images
+  // and buffers either whole or absent, so the next frame starts over cleanly.
+  slot.recorded = false;
   if (slot.extent.width != needs.extent.width || slot.extent.height != needs.extent.height) {
     destroyImages(device, slot);
-    slot.reflection = gpu::createImage2D(ctx, needs.extent, kReflectionFormat,
-                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                             VK_IMAGE_USAGE_SAMPLED_BIT);
-    slot.depthStencil = gpu::createDepthStencilImage(ctx, needs.extent, 0, c.depthStencilFormat);
-    slot.backDepth = gpu::createDepthStencilImage(ctx, needs.extent, VK_IMAGE_USAGE_SAMPLED_BIT,
-                                                  kBackDepthFormat);
+    slot.extent = {0, 0};
+    // RGBA32F, the depth-stencil (8 bytes a texel at most) and D32.
+    const uint64_t bytes = uint64_t(needs.extent.width) * needs.extent.height * (16 + 8 + 4);
+    allocating(name + "'s " + std::to_string(needs.extent.width) + "x" +
+                   std::to_string(needs.extent.height) + " reflection and depth images (about " +
+                   std::to_string(bytes) + " bytes)",
+               [&] {
+                 slot.reflection = gpu::createImage2D(
+                     ctx, needs.extent, kReflectionFormat,
+                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
+                 slot.depthStencil =
+                     gpu::createDepthStencilImage(ctx, needs.extent, 0, c.depthStencilFormat);
+                 slot.backDepth = gpu::createDepthStencilImage(
+                     ctx, needs.extent, VK_IMAGE_USAGE_SAMPLED_BIT, kBackDepthFormat);
+               });
     slot.extent = needs.extent;
   }
   constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   constexpr gpu::MemoryDomain kUpload = gpu::MemoryDomain::Upload;
   constexpr gpu::MemoryDomain kDevice = gpu::MemoryDomain::DeviceLocal;
   ensureBuffer(ctx, slot.instances, VkDeviceSize(needs.drawn) * sizeof(gpu_shared::HostInstance),
-               kStorage, kUpload);
+               kStorage, kUpload, name + "'s instance data");
   ensureBuffer(ctx, slot.lights, VkDeviceSize(needs.lights) * sizeof(gpu_shared::LightData),
-               kStorage, kUpload);
+               kStorage, kUpload, name + "'s lights");
   ensureBuffer(ctx, slot.lightShadows,
-               VkDeviceSize(needs.lights) * sizeof(gpu_shared::LightShadow), kStorage, kUpload);
+               VkDeviceSize(needs.lights) * sizeof(gpu_shared::LightShadow), kStorage, kUpload,
+               name + "'s light shadows");
   ensureBuffer(ctx, slot.shadowMatrices, VkDeviceSize(needs.shadowLayers) * sizeof(glm::mat4),
-               kStorage, kUpload);
+               kStorage, kUpload, name + "'s shadow matrices");
   ensureBuffer(ctx, slot.initialCommands,
-               VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand), 0, kUpload);
+               VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand), 0, kUpload,
+               name + "'s draw commands");
   if (slot.reflectors.size() < needs.reflectors) slot.reflectors.resize(needs.reflectors);
   for (uint32_t i = 0; i < needs.reflectors; ++i) {
     SlotReflector& r = slot.reflectors[i];
+    const std::string reflector = name + ", reflector " + std::to_string(i) + ": ";
+    const std::string vertices = " of " + std::to_string(needs.worldVertices) + " world vertices";
     ensureBuffer(ctx, r.local, VkDeviceSize(needs.worldVertices) * sizeof(glm::vec4), kStorage,
-                 kDevice);
+                 kDevice, reflector + "local positions" + vertices);
     ensureBuffer(ctx, r.results,
                  VkDeviceSize(needs.worldVertices) * sizeof(gpu_shared::SolverResult), kStorage,
-                 kDevice);
+                 kDevice, reflector + "solver results" + vertices);
     ensureBuffer(ctx, r.commands,
                  VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand),
-                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice);
+                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice,
+                 reflector + "draw commands");
     ensureBuffer(ctx, r.compacted, VkDeviceSize(needs.indices) * sizeof(uint32_t),
-                 kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice);
+                 kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice,
+                 reflector + "compacted indices of " + std::to_string(needs.indices) + " indices");
   }
 
   // Per reflector: a compute set, a draw set and a solver set; plus the mesh

@@ -4,6 +4,8 @@
 specular_add_test(specular_api_tests
   SOURCES
     api_frame_test.cpp
+    api_memory_host.cpp
+    api_memory_test.cpp
     api_mesh_reflector_test.cpp
     api_requirements_test.cpp
     api_test_host.cpp

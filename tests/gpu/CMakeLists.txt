@@ -5,6 +5,7 @@ specular_add_test(specular_gpu_tests
     context_test.cpp
     graphics_test.cpp
     image_test.cpp
+    memory_pool_test.cpp
     test_output_test.cpp
   LIBS specular_gpu specular_test_support specular_shaders
 )

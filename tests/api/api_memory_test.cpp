@@ -1,0 +1,217 @@
+// The module's memory on the host's device: a few large blocks sub-allocated
+// (not one vkAllocateMemory per resource), the host's VkAllocationCallbacks
+// used for every object and all freed by specularDestroyContext, and a
+// device-memory budget the module cannot meet failing as a named
+// SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY that leaves the context usable.
+#include <algorithm>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "specular/reflections.h"
+#include "tests/api/api_memory_host.h"
+#include "tests/api/api_test_host.h"
+#include "tests/support/gpu_test.h"
+
+namespace spec::api_test {
+namespace {
+
+// Host allocation callbacks that count and remember every live allocation.
+struct CountingAllocator {
+  std::map<void*, size_t> live;
+  size_t allocations = 0;
+
+  static void* allocate(void* user, size_t size, size_t alignment, VkSystemAllocationScope) {
+    void* p = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+    if (!p) return nullptr;
+    auto* self = static_cast<CountingAllocator*>(user);
+    self->live[p] = size;
+    ++self->allocations;
+    return p;
+  }
+  static void release(void* user, void* p) {
+    if (!p) return;
+    static_cast<CountingAllocator*>(user)->live.erase(p);
+    std::free(p);
+  }
+  static void* reallocate(void* user, void* old, size_t size, size_t alignment,
+                          VkSystemAllocationScope scope) {
+    if (!old) return allocate(user, size, alignment, scope);
+    if (size == 0) {
+      release(user, old);
+      return nullptr;
+    }
+    void* p = allocate(user, size, alignment, scope);
+    if (!p) return nullptr;
+    auto* self = static_cast<CountingAllocator*>(user);
+    std::memcpy(p, old, std::min(size, self->live[old]));
+    release(user, old);
+    return p;
+  }
+
+  VkAllocationCallbacks callbacks() {
+    VkAllocationCallbacks c{};
+    c.pUserData = this;
+    c.pfnAllocation = allocate;
+    c.pfnReallocation = reallocate;
+    c.pfnFree = release;
+    return c;
+  }
+};
+
+class ApiMemoryTest : public spec::testing::GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    host = createMemoryHost(ctx(), 16);
+  }
+  void TearDown() override {
+    destroyMemoryHost(device(), host);
+    GpuTest::TearDown();
+  }
+
+  SpecularContextDesc contextDesc(uint32_t framesInFlight) {
+    SpecularContextDesc d = testContextDesc(ctx(), framesInFlight);
+    d.colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+    d.log = [](SpecularLogLevel, const char* message, void* user) {
+      static_cast<std::vector<std::string>*>(user)->push_back(message);
+    };
+    d.logUserData = &log;
+    return d;
+  }
+
+  // A mesh of the host's grid and a sphere shape on `context`.
+  void createObjects(SpecularContext context) {
+    const SpecularMeshDesc meshDesc = gridMeshDesc(host);
+    ASSERT_EQ(specularCreateMesh(context, &meshDesc, &mesh), SPECULAR_SUCCESS);
+    const SpecularReflectorShapeDesc shapeDesc = sphereShapeDesc();
+    ASSERT_EQ(specularCreateReflectorShape(context, &shapeDesc, &shape), SPECULAR_SUCCESS);
+  }
+
+  SpecularResult frame(SpecularContext context, uint32_t instances, uint32_t reflectors,
+                       uint32_t slot, SpecularFrameStats* stats = nullptr) {
+    MemoryFrame f = memoryFrame(host, mesh, shape, instances, reflectors, slot);
+    return recordMemoryFrame(ctx(), commandPool(), host, context, f, stats);
+  }
+
+  MemoryHost host;
+  SpecularMesh mesh = nullptr;
+  SpecularReflectorShape shape = nullptr;
+  std::vector<std::string> log;
+};
+
+// Two frame slots of 16 reflectors hold 2 x (3 images + 5 buffers + 16 x 4
+// buffers) = 144 resources, plus the context's two stand-in images.
+constexpr uint32_t kReflectors = 16;
+constexpr uint32_t kSlotResources = 2 * (3 + 5 + kReflectors * 4);
+
+TEST_F(ApiMemoryTest, ManyResourcesShareAFewDeviceMemoryBlocks) {
+  SpecularContextDesc d = contextDesc(2);
+  SpecularContext context = nullptr;
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  createObjects(context);
+  SpecularFrameStats stats{SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats)};
+  ASSERT_EQ(frame(context, 3, kReflectors, 0, &stats), SPECULAR_SUCCESS) << log.back();
+  ASSERT_EQ(frame(context, 3, kReflectors, 1, &stats), SPECULAR_SUCCESS) << log.back();
+  EXPECT_EQ(stats.reflectorsOnScreen, kReflectors);
+  // Default 64 MiB blocks: one per memory type used (device-local, upload).
+  EXPECT_GE(stats.memoryAllocateCalls, 1u);
+  EXPECT_LE(stats.memoryAllocateCalls, 3u);
+  EXPECT_EQ(stats.memoryBlocks, stats.memoryAllocateCalls);
+  EXPECT_GT(stats.memoryUsedBytes, 0u);
+  EXPECT_LE(stats.memoryUsedBytes, stats.memoryBlockBytes);
+  specularDestroyContext(context);
+
+  // The same frames with blocks smaller than any resource: each resource
+  // gets a block of its own, so the count above is of real allocations.
+  d.memoryBlockSize = 1;
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  createObjects(context);
+  ASSERT_EQ(frame(context, 3, kReflectors, 0, &stats), SPECULAR_SUCCESS) << log.back();
+  ASSERT_EQ(frame(context, 3, kReflectors, 1, &stats), SPECULAR_SUCCESS) << log.back();
+  EXPECT_GE(stats.memoryAllocateCalls, kSlotResources);
+  specularDestroyContext(context);
+}
+
+TEST_F(ApiMemoryTest, AnOlderHostsFrameStatsGetNoMemoryFields) {
+  SpecularContextDesc d = contextDesc(1);
+  SpecularContext context = nullptr;
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  createObjects(context);
+  SpecularFrameStats stats{SPECULAR_STRUCT_TYPE_FRAME_STATS,
+                           uint32_t(offsetof(SpecularFrameStats, memoryAllocateCalls))};
+  stats.memoryAllocateCalls = 12345;  // beyond its structSize: must stay untouched
+  ASSERT_EQ(frame(context, 1, 1, 0, &stats), SPECULAR_SUCCESS) << log.back();
+  EXPECT_EQ(stats.reflectorsOnScreen, 1u);
+  EXPECT_EQ(stats.memoryAllocateCalls, 12345u);
+  specularDestroyContext(context);
+}
+
+TEST_F(ApiMemoryTest, EveryHostAllocationIsFreedByDestroyContext) {
+  CountingAllocator allocator;
+  const VkAllocationCallbacks callbacks = allocator.callbacks();
+  SpecularContextDesc d = contextDesc(2);
+  d.allocationCallbacks = &callbacks;
+  SpecularContext context = nullptr;
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  const size_t afterCreate = allocator.allocations;
+  EXPECT_GT(afterCreate, 0u) << "pipelines, layouts, samplers and stand-ins are the host's allocations";
+  createObjects(context);
+  ASSERT_EQ(frame(context, 2, 2, 0), SPECULAR_SUCCESS) << log.back();
+  ASSERT_EQ(frame(context, 2, 2, 1), SPECULAR_SUCCESS) << log.back();
+  EXPECT_GT(allocator.allocations, afterCreate) << "the frame slots' buffers and images";
+  EXPECT_FALSE(allocator.live.empty());
+  specularDestroyContext(context);
+  EXPECT_TRUE(allocator.live.empty()) << allocator.live.size() << " host allocations left";
+}
+
+TEST_F(ApiMemoryTest, ABudgetTooSmallForTheSceneIsANamedOutOfMemoryError) {
+  CountingAllocator allocator;
+  const VkAllocationCallbacks callbacks = allocator.callbacks();
+  SpecularContextDesc d = contextDesc(1);
+  d.allocationCallbacks = &callbacks;
+
+  // Not even the context's own 1x1 stand-in images fit in one byte.
+  d.deviceMemoryBudget = 1;
+  SpecularContext context = nullptr;
+  EXPECT_EQ(specularCreateContext(&d, &context), SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY);
+  EXPECT_EQ(context, nullptr);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log.back().find("stand-in"), std::string::npos) << log.back();
+  EXPECT_NE(log.back().find("budget of 1 bytes"), std::string::npos) << log.back();
+  EXPECT_TRUE(allocator.live.empty()) << "a failed creation leaks nothing";
+
+  // 4 MiB: enough for a small frame, not for 300 instances of a 256-vertex
+  // grid (76,800 world vertices: 1,228,800 bytes of local positions and twice
+  // that of solver results per reflector, for 4 reflectors).
+  d.deviceMemoryBudget = 4u << 20;
+  log.clear();
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  createObjects(context);
+  SpecularFrameStats stats{SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats)};
+  ASSERT_EQ(frame(context, 2, 1, 0, &stats), SPECULAR_SUCCESS) << log.back();
+  EXPECT_LE(stats.memoryBlockBytes, d.deviceMemoryBudget);
+
+  EXPECT_EQ(frame(context, 300, 4, 0), SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY);
+  ASSERT_EQ(log.size(), 1u) << "one line per failure";
+  const std::string& line = log.back();
+  EXPECT_NE(line.find("specularRecordFrame"), std::string::npos) << line;
+  EXPECT_NE(line.find("76800 world vertices"), std::string::npos) << line;
+  EXPECT_NE(line.find(" bytes)"), std::string::npos) << line;
+  EXPECT_NE(line.find("budget of 4194304 bytes"), std::string::npos) << line;
+
+  // The context is still usable, and in the same slot.
+  ASSERT_EQ(frame(context, 2, 1, 0, &stats), SPECULAR_SUCCESS) << log.back();
+  EXPECT_EQ(stats.reflectorsOnScreen, 1u);
+  EXPECT_LE(stats.memoryBlockBytes, d.deviceMemoryBudget);
+  specularDestroyContext(context);
+  EXPECT_TRUE(allocator.live.empty()) << allocator.live.size() << " host allocations left";
+}
+
+}  // namespace
+}  // namespace spec::api_test
