@@ -6,7 +6,8 @@
 namespace spec::gpu {
 
 VkDescriptorSetLayout createDescriptorSetLayout(VkDevice device,
-                                                std::span<const DescriptorBinding> bindings) {
+                                                std::span<const DescriptorBinding> bindings,
+                                                const VkAllocationCallbacks* callbacks) {
   std::vector<VkDescriptorSetLayoutBinding> vkBindings;
   vkBindings.reserve(bindings.size());
   for (const DescriptorBinding& b : bindings)
@@ -15,18 +16,19 @@ VkDescriptorSetLayout createDescriptorSetLayout(VkDevice device,
   info.bindingCount = uint32_t(vkBindings.size());
   info.pBindings = vkBindings.data();
   VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, callbacks, &layout));
   return layout;
 }
 
 VkDescriptorPool createDescriptorPool(VkDevice device, uint32_t maxSets,
-                                      std::span<const VkDescriptorPoolSize> sizes) {
+                                      std::span<const VkDescriptorPoolSize> sizes,
+                                      const VkAllocationCallbacks* callbacks) {
   VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   info.maxSets = maxSets;
   info.poolSizeCount = uint32_t(sizes.size());
   info.pPoolSizes = sizes.data();
   VkDescriptorPool pool = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorPool(device, &info, nullptr, &pool));
+  VK_CHECK(vkCreateDescriptorPool(device, &info, callbacks, &pool));
   return pool;
 }
 

@@ -18,11 +18,13 @@ struct DescriptorBinding {
 };
 
 VkDescriptorSetLayout createDescriptorSetLayout(VkDevice device,
-                                                std::span<const DescriptorBinding> bindings);
+                                                std::span<const DescriptorBinding> bindings,
+                                                const VkAllocationCallbacks* callbacks = nullptr);
 
 // A pool for `maxSets` sets holding up to `sizes` descriptors in all.
 VkDescriptorPool createDescriptorPool(VkDevice device, uint32_t maxSets,
-                                      std::span<const VkDescriptorPoolSize> sizes);
+                                      std::span<const VkDescriptorPoolSize> sizes,
+                                      const VkAllocationCallbacks* callbacks = nullptr);
 
 // Throws spec::Error when the pool is exhausted.
 VkDescriptorSet allocateDescriptorSet(VkDevice device, VkDescriptorPool pool,

@@ -64,7 +64,8 @@ VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits stageBit, VkShaderMo
 }  // namespace
 
 VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineLayout layout,
-                                  const GraphicsPipelineDesc& desc) {
+                                  const GraphicsPipelineDesc& desc,
+                                  const VkAllocationCallbacks* callbacks) {
   checkDesc(desc);
 
   std::vector<VkPipelineShaderStageCreateInfo> stages{
@@ -145,7 +146,7 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineLayout layout,
   info.pDynamicState = &dynamic;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &info, nullptr, &pipeline));
+  VK_CHECK(vkCreateGraphicsPipelines(device, desc.cache, 1, &info, callbacks, &pipeline));
   return pipeline;
 }
 

@@ -6,20 +6,22 @@ namespace spec::gpu {
 
 VkPipelineLayout createPipelineLayout(VkDevice device,
                                       std::span<const VkDescriptorSetLayout> setLayouts,
-                                      std::span<const VkPushConstantRange> pushConstants) {
+                                      std::span<const VkPushConstantRange> pushConstants,
+                                      const VkAllocationCallbacks* callbacks) {
   VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   info.setLayoutCount = uint32_t(setLayouts.size());
   info.pSetLayouts = setLayouts.data();
   info.pushConstantRangeCount = uint32_t(pushConstants.size());
   info.pPushConstantRanges = pushConstants.data();
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreatePipelineLayout(device, &info, nullptr, &layout));
+  VK_CHECK(vkCreatePipelineLayout(device, &info, callbacks, &layout));
   return layout;
 }
 
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule shader,
                                  const VkSpecializationInfo* specialization,
-                                 const char* entryPoint, VkPipelineCache cache) {
+                                 const char* entryPoint, VkPipelineCache cache,
+                                 const VkAllocationCallbacks* callbacks) {
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -28,7 +30,7 @@ VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, VkSha
   info.stage.pSpecializationInfo = specialization;
   info.layout = layout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateComputePipelines(device, cache, 1, &info, nullptr, &pipeline));
+  VK_CHECK(vkCreateComputePipelines(device, cache, 1, &info, callbacks, &pipeline));
   return pipeline;
 }
 

@@ -13,12 +13,14 @@ namespace spec::gpu {
 
 VkPipelineLayout createPipelineLayout(VkDevice device,
                                       std::span<const VkDescriptorSetLayout> setLayouts,
-                                      std::span<const VkPushConstantRange> pushConstants = {});
+                                      std::span<const VkPushConstantRange> pushConstants = {},
+                                      const VkAllocationCallbacks* callbacks = nullptr);
 
 VkPipeline createComputePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule shader,
                                  const VkSpecializationInfo* specialization = nullptr,
                                  const char* entryPoint = "main",
-                                 VkPipelineCache cache = VK_NULL_HANDLE);
+                                 VkPipelineCache cache = VK_NULL_HANDLE,
+                                 const VkAllocationCallbacks* callbacks = nullptr);
 
 enum class BlendMode {
   Off,
@@ -65,7 +67,8 @@ struct GraphicsPipelineDesc {
 // Throws spec::Error for a description that cannot work (no vertex shader,
 // no attachment at all, an attribute naming a binding that is not there).
 VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineLayout layout,
-                                  const GraphicsPipelineDesc& desc);
+                                  const GraphicsPipelineDesc& desc,
+                                  const VkAllocationCallbacks* callbacks = nullptr);
 
 // A stencil state that compares `reference` with `compareOp` and applies
 // `passOp` where it passes (all mask bits on).

@@ -4,7 +4,8 @@
 
 namespace spec::gpu {
 
-VkSampler createSampler(VkDevice device, const SamplerDesc& desc) {
+VkSampler createSampler(VkDevice device, const SamplerDesc& desc,
+                        const VkAllocationCallbacks* callbacks) {
   VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   info.magFilter = desc.filter;
   info.minFilter = desc.filter;
@@ -20,7 +21,7 @@ VkSampler createSampler(VkDevice device, const SamplerDesc& desc) {
   info.maxLod = desc.maxLod;
   info.borderColor = desc.borderColor;
   VkSampler sampler = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+  VK_CHECK(vkCreateSampler(device, &info, callbacks, &sampler));
   return sampler;
 }
 

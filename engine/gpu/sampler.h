@@ -15,6 +15,7 @@ struct SamplerDesc {
   float maxLod = VK_LOD_CLAMP_NONE;
 };
 
-VkSampler createSampler(VkDevice device, const SamplerDesc& desc = {});
+VkSampler createSampler(VkDevice device, const SamplerDesc& desc = {},
+                        const VkAllocationCallbacks* callbacks = nullptr);
 
 }  // namespace spec::gpu

@@ -7,7 +7,8 @@
 
 namespace spec::gpu {
 
-VkShaderModule createShaderModule(VkDevice device, const uint32_t* code, size_t bytes) {
+VkShaderModule createShaderModule(VkDevice device, const uint32_t* code, size_t bytes,
+                                  const VkAllocationCallbacks* callbacks) {
   constexpr uint32_t kSpirvMagic = 0x07230203;
   if (!code || bytes == 0 || bytes % 4 != 0)
     fail("createShaderModule", "SPIR-V of " + std::to_string(bytes) +
@@ -18,7 +19,7 @@ VkShaderModule createShaderModule(VkDevice device, const uint32_t* code, size_t 
   info.codeSize = bytes;
   info.pCode = code;
   VkShaderModule module = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
+  VK_CHECK(vkCreateShaderModule(device, &info, callbacks, &module));
   return module;
 }
 

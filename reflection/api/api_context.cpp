@@ -117,26 +117,27 @@ void createStandIns(SpecularContext_T& c) {
         c.gpu, {1, 1}, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
         kBackDepthFormat);
   });
+  const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
   c.noShadowsArrayView = gpu::createImageView(c.gpu.device, c.noShadows.image,
                                               VK_IMAGE_VIEW_TYPE_2D_ARRAY, kBackDepthFormat,
-                                              VK_IMAGE_ASPECT_DEPTH_BIT);
+                                              VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1, cb);
   gpu::SamplerDesc point;
   point.filter = VK_FILTER_NEAREST;
   point.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   point.maxLod = 0.0f;
-  c.pointSampler = gpu::createSampler(c.gpu.device, point);
+  c.pointSampler = gpu::createSampler(c.gpu.device, point, cb);
   gpu::SamplerDesc shadow;  // as the project's forward pass samples its shadow maps
   shadow.filter = VK_FILTER_LINEAR;
   shadow.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   shadow.compare = true;
   shadow.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   shadow.maxLod = 0.0f;
-  c.shadowSampler = gpu::createSampler(c.gpu.device, shadow);
+  c.shadowSampler = gpu::createSampler(c.gpu.device, shadow, cb);
 }
 
 void destroyContextObjects(SpecularContext_T& c) {
   const VkDevice device = c.gpu.device;
-  for (FrameSlot& slot : c.slots) destroyFrameSlot(device, slot);
+  for (FrameSlot& slot : c.slots) destroyFrameSlot(c.gpu, slot);
   for (Deferred& d : c.deferred) d.release();
   c.deferred.clear();
   for (auto& release : c.pendingReleases) release();
@@ -148,11 +149,12 @@ void destroyContextObjects(SpecularContext_T& c) {
   c.meshes.clear();
   destroyPipelines(device, c.pipelines);
   if (c.solverPass.analyticSetLayout) destroySolverPass(device, c.solverPass);
-  if (c.noShadowsArrayView) vkDestroyImageView(device, c.noShadowsArrayView, nullptr);
+  const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
+  if (c.noShadowsArrayView) vkDestroyImageView(device, c.noShadowsArrayView, cb);
   if (c.noShadows.image) gpu::destroyImage(device, c.noShadows);
   if (c.white.image) gpu::destroyImage(device, c.white);
-  if (c.pointSampler) vkDestroySampler(device, c.pointSampler, nullptr);
-  if (c.shadowSampler) vkDestroySampler(device, c.shadowSampler, nullptr);
+  if (c.pointSampler) vkDestroySampler(device, c.pointSampler, cb);
+  if (c.shadowSampler) vkDestroySampler(device, c.shadowSampler, cb);
 }
 
 }  // namespace
@@ -198,7 +200,8 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     createStandIns(*c);
     c->solverPass = spec::reflection::createSolverPass(c->gpu);
     c->pipelines = createPipelines(c->gpu.device, c->desc.pipelineCache, c->desc.colorFormat,
-                                   c->depthStencilFormat, c->desc.maskSource);
+                                   c->depthStencilFormat, c->desc.maskSource,
+                                   c->desc.allocationCallbacks);
     c->slots.resize(c->desc.framesInFlight);
     c->slotReleases.resize(c->desc.framesInFlight);
     *context = c.release();

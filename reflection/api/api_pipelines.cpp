@@ -34,20 +34,24 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 // A shader module destroyed at the end of the scope (pipelines keep their code).
 struct Module {
   template <size_t N>
-  Module(VkDevice device, const uint32_t (&code)[N])
-      : device(device), module(gpu::createShaderModule(device, code)) {}
-  ~Module() { vkDestroyShaderModule(device, module, nullptr); }
+  Module(VkDevice device, const uint32_t (&code)[N], const VkAllocationCallbacks* callbacks)
+      : device(device), callbacks(callbacks),
+        module(gpu::createShaderModule(device, code, callbacks)) {}
+  ~Module() { vkDestroyShaderModule(device, module, callbacks); }
   Module(const Module&) = delete;
   Module& operator=(const Module&) = delete;
   VkDevice device;
+  const VkAllocationCallbacks* callbacks;
   VkShaderModule module;
 };
 
 }  // namespace
 
 Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat colorFormat,
-                          VkFormat depthStencilFormat, SpecularMaskSource maskSource) {
+                          VkFormat depthStencilFormat, SpecularMaskSource maskSource,
+                          const VkAllocationCallbacks* cb) {
   Pipelines p;
+  p.callbacks = cb;
   gpu::ScopeExit cleanup([&] {
     if (std::uncaught_exceptions() > 0) destroyPipelines(device, p);
   });
@@ -55,14 +59,14 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
                                                  {SPEC_HOST_MESH_NORMALS, kStorage, kAll},
                                                  {SPEC_HOST_MESH_UVS, kStorage, kAll},
                                                  {SPEC_HOST_MESH_INDICES, kStorage, kAll}};
-  p.meshSet = gpu::createDescriptorSetLayout(device, meshBindings);
+  p.meshSet = gpu::createDescriptorSetLayout(device, meshBindings, cb);
   const gpu::DescriptorBinding computeBindings[] = {
       {SPEC_HOST_COMPUTE_RESULTS, kStorage, kCompute},
       {SPEC_HOST_COMPUTE_COMPACTED, kStorage, kCompute},
       {SPEC_HOST_COMPUTE_COMMANDS, kStorage, kCompute},
       {SPEC_HOST_COMPUTE_LOCAL, kStorage, kCompute},
       {SPEC_HOST_COMPUTE_INSTANCES, kStorage, kCompute}};
-  p.computeSet = gpu::createDescriptorSetLayout(device, computeBindings);
+  p.computeSet = gpu::createDescriptorSetLayout(device, computeBindings, cb);
   const gpu::DescriptorBinding drawBindings[] = {
       {SPEC_HOST_DRAW_INSTANCES, kStorage, kGraphics},
       {SPEC_HOST_DRAW_RESULTS, kStorage, kVertex},
@@ -73,47 +77,47 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
       {SPEC_HOST_DRAW_BACK_DEPTH, kSampled, kFragment},
       {SPEC_HOST_DRAW_MASK, kSampled, kFragment},
       {SPEC_HOST_DRAW_REFLECTION, kSampled, kFragment}};
-  p.drawSet = gpu::createDescriptorSetLayout(device, drawBindings);
+  p.drawSet = gpu::createDescriptorSetLayout(device, drawBindings, cb);
   const gpu::DescriptorBinding texture{SPEC_HOST_DRAW_BASE_COLOR, kSampled, kFragment};
-  p.textureSet = gpu::createDescriptorSetLayout(device, {&texture, 1});
+  p.textureSet = gpu::createDescriptorSetLayout(device, {&texture, 1}, cb);
 
   const VkDescriptorSetLayout computeSets[] = {p.meshSet, p.computeSet};
   const VkPushConstantRange computePush{kCompute, 0, sizeof(gpu_shared::HostComputePush)};
-  p.computeLayout = gpu::createPipelineLayout(device, computeSets, {&computePush, 1});
+  p.computeLayout = gpu::createPipelineLayout(device, computeSets, {&computePush, 1}, cb);
   const VkDescriptorSetLayout drawSets[] = {p.meshSet, p.drawSet, p.textureSet};
   const VkPushConstantRange drawPush{kGraphics, 0, sizeof(gpu_shared::HostDrawPush)};
-  p.drawLayout = gpu::createPipelineLayout(device, drawSets, {&drawPush, 1});
+  p.drawLayout = gpu::createPipelineLayout(device, drawSets, {&drawPush, 1}, cb);
 
   {
-    Module transform(device, spv_host_transform_comp);
-    Module toWorld(device, spv_host_results_to_world_comp);
-    Module compact(device, spv_host_compact_comp);
+    Module transform(device, spv_host_transform_comp, cb);
+    Module toWorld(device, spv_host_results_to_world_comp, cb);
+    Module compact(device, spv_host_compact_comp, cb);
     p.transform = gpu::createComputePipeline(device, p.computeLayout, transform.module, nullptr,
-                                             "main", cache);
+                                             "main", cache, cb);
     p.resultsToWorld = gpu::createComputePipeline(device, p.computeLayout, toWorld.module,
-                                                  nullptr, "main", cache);
+                                                  nullptr, "main", cache, cb);
     p.compact = gpu::createComputePipeline(device, p.computeLayout, compact.module, nullptr,
-                                           "main", cache);
+                                           "main", cache, cb);
   }
   {
     // The mesh cube-map build: the mesh set, then its HostInstance and the cube.
     const gpu::DescriptorBinding bindings[] = {
         {0, kStorage, kCompute}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
         {2, kStorage, kCompute}};
-    p.cubeBuildSet = gpu::createDescriptorSetLayout(device, bindings);
+    p.cubeBuildSet = gpu::createDescriptorSetLayout(device, bindings, cb);
     const VkDescriptorSetLayout sets[] = {p.meshSet, p.cubeBuildSet};
     const VkPushConstantRange push{kCompute, 0, 5 * sizeof(uint32_t)};
-    p.cubeBuildLayout = gpu::createPipelineLayout(device, sets, {&push, 1});
-    Module build(device, spv_host_cube_build_comp);
+    p.cubeBuildLayout = gpu::createPipelineLayout(device, sets, {&push, 1}, cb);
+    Module build(device, spv_host_cube_build_comp, cb);
     p.cubeBuild = gpu::createComputePipeline(device, p.cubeBuildLayout, build.module, nullptr,
-                                             "main", cache);
+                                             "main", cache, cb);
   }
   gpu::GraphicsPipelineDesc moduleTarget;  // reflected radiance + the module's depth-stencil
   moduleTarget.colorFormats = {kReflectionFormat};
   moduleTarget.depthFormat = depthStencilFormat;
   moduleTarget.stencilFormat = depthStencilFormat;
   moduleTarget.cache = cache;
-  Module reflector(device, spv_host_reflector_vert);
+  Module reflector(device, spv_host_reflector_vert, cb);
   {
     // The frontmost back faces (front faces culled), depth only.
     for (uint32_t mirrored = 0; mirrored < 2; ++mirrored) {
@@ -123,15 +127,15 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
       desc.frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
       desc.depthFormat = kBackDepthFormat;
       desc.cache = cache;
-      p.backFaces[mirrored] = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+      p.backFaces[mirrored] = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
     }
   }
   {
     // Stencil 1 where the mask source says the reflector is the visible surface.
     const bool fromIds = maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
-    Module fullscreen(device, spv_reflection_fullscreen_vert);
-    Module maskIds(device, spv_host_mask_id_frag);
-    Module maskDepth(device, spv_host_mask_depth_frag);
+    Module fullscreen(device, spv_reflection_fullscreen_vert, cb);
+    Module maskIds(device, spv_host_mask_id_frag, cb);
+    Module maskDepth(device, spv_host_mask_depth_frag, cb);
     gpu::GraphicsPipelineDesc desc = moduleTarget;
     desc.vertexShader = fromIds ? fullscreen.module : reflector.module;
     desc.fragmentShader = fromIds ? maskIds.module : maskDepth.module;
@@ -142,13 +146,13 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_ALWAYS, VK_STENCIL_OP_REPLACE, 1);
     desc.stencilBack = desc.stencilFront;
     desc.colorWrite = false;
-    p.mask = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+    p.mask = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   {
     // The reflected scene, depth from |PV|, inside the stencil. Reflection
     // reverses orientation and open meshes are two-sided: no culling.
-    Module vertex(device, spv_host_reflected_vert);
-    Module fragment(device, spv_host_reflected_frag);
+    Module vertex(device, spv_host_reflected_vert, cb);
+    Module fragment(device, spv_host_reflected_frag, cb);
     gpu::GraphicsPipelineDesc desc = moduleTarget;
     desc.vertexShader = vertex.module;
     desc.fragmentShader = fragment.module;
@@ -157,12 +161,12 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     desc.stencilTest = true;
     desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
     desc.stencilBack = desc.stencilFront;
-    p.reflected = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+    p.reflected = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   {
     // The reflector again onto the host's colour target, adding its
     // reflection; the depth test keeps its frontmost surface.
-    Module fragment(device, spv_host_composite_frag);
+    Module fragment(device, spv_host_composite_frag, cb);
     gpu::GraphicsPipelineDesc desc = moduleTarget;
     desc.colorFormats = {colorFormat};
     desc.vertexShader = reflector.module;
@@ -173,23 +177,24 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
     desc.stencilBack = desc.stencilFront;
     desc.blend = gpu::BlendMode::Additive;
-    p.composite = gpu::createGraphicsPipeline(device, p.drawLayout, desc);
+    p.composite = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   return p;
 }
 
 void destroyPipelines(VkDevice device, Pipelines& p) {
+  const VkAllocationCallbacks* cb = p.callbacks;
   const VkPipeline pipelines[] = {p.transform, p.resultsToWorld, p.compact, p.backFaces[0],
                                   p.backFaces[1], p.mask, p.reflected, p.composite, p.cubeBuild};
   for (VkPipeline pipeline : pipelines)
-    if (pipeline) vkDestroyPipeline(device, pipeline, nullptr);
-  if (p.computeLayout) vkDestroyPipelineLayout(device, p.computeLayout, nullptr);
-  if (p.drawLayout) vkDestroyPipelineLayout(device, p.drawLayout, nullptr);
-  if (p.cubeBuildLayout) vkDestroyPipelineLayout(device, p.cubeBuildLayout, nullptr);
+    if (pipeline) vkDestroyPipeline(device, pipeline, cb);
+  if (p.computeLayout) vkDestroyPipelineLayout(device, p.computeLayout, cb);
+  if (p.drawLayout) vkDestroyPipelineLayout(device, p.drawLayout, cb);
+  if (p.cubeBuildLayout) vkDestroyPipelineLayout(device, p.cubeBuildLayout, cb);
   const VkDescriptorSetLayout layouts[] = {p.meshSet, p.computeSet, p.drawSet, p.textureSet,
                                            p.cubeBuildSet};
   for (VkDescriptorSetLayout layout : layouts)
-    if (layout) vkDestroyDescriptorSetLayout(device, layout, nullptr);
+    if (layout) vkDestroyDescriptorSetLayout(device, layout, cb);
   p = Pipelines{};
 }
 

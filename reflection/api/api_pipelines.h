@@ -11,8 +11,10 @@ namespace spec::reflection::api {
 inline constexpr VkFormat kReflectionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 inline constexpr VkFormat kBackDepthFormat = VK_FORMAT_D32_SFLOAT;
 
+// Every object with `callbacks` (the host's, or null), kept for destroyPipelines.
 Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat colorFormat,
-                          VkFormat depthStencilFormat, SpecularMaskSource maskSource);
+                          VkFormat depthStencilFormat, SpecularMaskSource maskSource,
+                          const VkAllocationCallbacks* callbacks);
 void destroyPipelines(VkDevice device, Pipelines& pipelines);
 
 }  // namespace spec::reflection::api

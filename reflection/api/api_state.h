@@ -93,6 +93,7 @@ struct Pipelines {
   VkDescriptorSetLayout cubeBuildSet = VK_NULL_HANDLE;
   VkPipelineLayout cubeBuildLayout = VK_NULL_HANDLE;
   VkPipeline cubeBuild = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks = nullptr;  // the host's, for every object above
 };
 
 }  // namespace spec::reflection::api

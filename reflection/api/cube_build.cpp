@@ -159,11 +159,12 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
   gpu::SamplerDesc sampler;
   sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   sampler.maxLod = 0.0f;
-  cube.sampler = gpu::createSampler(device, sampler);
+  const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
+  cube.sampler = gpu::createSampler(device, sampler, cb);
 
   const VkImageView layers = gpu::createImageView(device, cube.image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
                                                   VK_FORMAT_R32G32B32A32_SFLOAT,
-                                                  VK_IMAGE_ASPECT_COLOR_BIT, 0, 6);
+                                                  VK_IMAGE_ASPECT_COLOR_BIT, 0, 6, 0, 1, cb);
   gpu::Buffer entry = gpu::createBuffer(c.gpu, sizeof(gpu_shared::HostInstance),
                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
   const gpu_shared::HostInstance instance = drawEntry(mesh, glm::mat4(1.0f), SpecularMaterial{}, 0, 0);
@@ -173,10 +174,10 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
   std::memcpy(tiles.mapped, bins.data(), bins.size() * sizeof(uint32_t));
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
-  const VkDescriptorPool pool = gpu::createDescriptorPool(device, 2, sizes);
-  c.pendingReleases.push_back([device, layers, entry, tiles, pool]() mutable {
-    vkDestroyDescriptorPool(device, pool, nullptr);
-    vkDestroyImageView(device, layers, nullptr);
+  const VkDescriptorPool pool = gpu::createDescriptorPool(device, 2, sizes, cb);
+  c.pendingReleases.push_back([device, cb, layers, entry, tiles, pool]() mutable {
+    vkDestroyDescriptorPool(device, pool, cb);
+    vkDestroyImageView(device, layers, cb);
     gpu::destroyBuffer(device, entry);
     gpu::destroyBuffer(device, tiles);
   });

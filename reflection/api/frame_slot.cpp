@@ -114,7 +114,7 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
   const uint32_t reflectors = std::max(needs.reflectors, 1u);
   if (!slot.pool || slot.poolReflectors < reflectors || slot.poolMeshes < needs.meshSets ||
       slot.poolTextures < needs.textureSets) {
-    if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, nullptr);
+    if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, ctx.allocationCallbacks);
     slot.poolReflectors = std::max(slot.poolReflectors, reflectors * 2);
     slot.poolMeshes = std::max(slot.poolMeshes, needs.meshSets * 2 + 4);
     slot.poolTextures = std::max(slot.poolTextures, needs.textureSets * 2 + 4);
@@ -123,20 +123,21 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
          (5 + 5 + 2) * slot.poolReflectors + 4 * slot.poolMeshes},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (4 + 1) * slot.poolReflectors + slot.poolTextures}};
-    slot.pool = gpu::createDescriptorPool(device, sets, sizes);
+    slot.pool = gpu::createDescriptorPool(device, sets, sizes, ctx.allocationCallbacks);
   } else {
     VK_CHECK(vkResetDescriptorPool(device, slot.pool, 0));
   }
 }
 
-void destroyFrameSlot(VkDevice device, FrameSlot& slot) {
+void destroyFrameSlot(const gpu::Context& ctx, FrameSlot& slot) {
+  const VkDevice device = ctx.device;
   destroyImages(device, slot);
   gpu::Buffer* buffers[] = {&slot.instances, &slot.lights, &slot.lightShadows,
                             &slot.shadowMatrices, &slot.initialCommands};
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
   for (SlotReflector& r : slot.reflectors) destroyReflector(device, r);
-  if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, nullptr);
+  if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, ctx.allocationCallbacks);
   slot = FrameSlot{};
 }
 

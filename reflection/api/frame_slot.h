@@ -27,6 +27,6 @@ struct SlotNeeds {
 // set of the slot is allocated anew each frame).
 void prepareFrameSlot(const SpecularContext_T& context, FrameSlot& slot, const SlotNeeds& needs);
 
-void destroyFrameSlot(VkDevice device, FrameSlot& slot);
+void destroyFrameSlot(const gpu::Context& ctx, FrameSlot& slot);
 
 }  // namespace spec::reflection::api

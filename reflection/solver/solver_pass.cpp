@@ -21,12 +21,13 @@ namespace {
 constexpr uint32_t kLocalSize = 64;  // local_size_x of both solver shaders
 
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule module, uint32_t solver,
-                        uint32_t reflector, uint32_t side) {
+                        uint32_t reflector, uint32_t side, const VkAllocationCallbacks* callbacks) {
   const uint32_t kinds[3] = {solver, reflector, side};
   const VkSpecializationMapEntry entries[3] = {
       {0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}, {2, 2 * sizeof(uint32_t), sizeof(uint32_t)}};
   const VkSpecializationInfo specialization{3, entries, sizeof(kinds), kinds};
-  return gpu::createComputePipeline(device, layout, module, &specialization);
+  return gpu::createComputePipeline(device, layout, module, &specialization, "main", VK_NULL_HANDLE,
+                                    callbacks);
 }
 
 }  // namespace
@@ -34,44 +35,46 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule
 SolverPass createSolverPass(const gpu::Context& ctx) {
   const VkDevice device = ctx.device;
   SolverPass pass;
+  const VkAllocationCallbacks* cb = pass.callbacks = ctx.allocationCallbacks;
   const std::array<gpu::DescriptorBinding, 3> bindings = {{
       {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
       {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_COMPUTE_BIT},
   }};
-  pass.analyticSetLayout = gpu::createDescriptorSetLayout(device, std::span(bindings.data(), 2));
-  pass.cubeMapSetLayout = gpu::createDescriptorSetLayout(device, bindings);
+  pass.analyticSetLayout = gpu::createDescriptorSetLayout(device, std::span(bindings.data(), 2), cb);
+  pass.cubeMapSetLayout = gpu::createDescriptorSetLayout(device, bindings, cb);
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu_shared::SolverParams)};
-  pass.analyticLayout = gpu::createPipelineLayout(device, std::span(&pass.analyticSetLayout, 1), std::span(&push, 1));
-  pass.cubeMapLayout = gpu::createPipelineLayout(device, std::span(&pass.cubeMapSetLayout, 1), std::span(&push, 1));
-  VkShaderModule analytic = gpu::createShaderModule(device, spv_solver_analytic_comp);
-  VkShaderModule cubeMap = gpu::createShaderModule(device, spv_solver_cube_map_comp);
+  pass.analyticLayout = gpu::createPipelineLayout(device, std::span(&pass.analyticSetLayout, 1), std::span(&push, 1), cb);
+  pass.cubeMapLayout = gpu::createPipelineLayout(device, std::span(&pass.cubeMapSetLayout, 1), std::span(&push, 1), cb);
+  VkShaderModule analytic = gpu::createShaderModule(device, spv_solver_analytic_comp, cb);
+  VkShaderModule cubeMap = gpu::createShaderModule(device, spv_solver_cube_map_comp, cb);
   for (uint32_t solver = 0; solver < 2; ++solver) {
     for (uint32_t side = 0; side < 2; ++side) {
       for (uint32_t reflector : {SPEC_REFLECTOR_SPHERE, SPEC_REFLECTOR_ELLIPSOID}) {
         pass.pipelines[solver][reflector][side] =
-            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side);
+            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, cb);
       }
       pass.pipelines[solver][SPEC_REFLECTOR_CUBE_MAP][side] =
-          makePipeline(device, pass.cubeMapLayout, cubeMap, solver, SPEC_REFLECTOR_CUBE_MAP, side);
+          makePipeline(device, pass.cubeMapLayout, cubeMap, solver, SPEC_REFLECTOR_CUBE_MAP, side, cb);
     }
   }
-  vkDestroyShaderModule(device, analytic, nullptr);  // the pipelines keep what they need
-  vkDestroyShaderModule(device, cubeMap, nullptr);
+  vkDestroyShaderModule(device, analytic, cb);  // the pipelines keep what they need
+  vkDestroyShaderModule(device, cubeMap, cb);
   pass.maxGroupsPerDispatch = ctx.properties.limits.maxComputeWorkGroupCount[0];
   return pass;
 }
 
 void destroySolverPass(VkDevice device, SolverPass& pass) {
+  const VkAllocationCallbacks* cb = pass.callbacks;
   for (auto& bySolver : pass.pipelines) {
     for (auto& byReflector : bySolver) {
-      for (VkPipeline pipeline : byReflector) vkDestroyPipeline(device, pipeline, nullptr);
+      for (VkPipeline pipeline : byReflector) vkDestroyPipeline(device, pipeline, cb);
     }
   }
-  vkDestroyPipelineLayout(device, pass.analyticLayout, nullptr);
-  vkDestroyPipelineLayout(device, pass.cubeMapLayout, nullptr);
-  vkDestroyDescriptorSetLayout(device, pass.analyticSetLayout, nullptr);
-  vkDestroyDescriptorSetLayout(device, pass.cubeMapSetLayout, nullptr);
+  vkDestroyPipelineLayout(device, pass.analyticLayout, cb);
+  vkDestroyPipelineLayout(device, pass.cubeMapLayout, cb);
+  vkDestroyDescriptorSetLayout(device, pass.analyticSetLayout, cb);
+  vkDestroyDescriptorSetLayout(device, pass.cubeMapSetLayout, cb);
   pass = {};
 }
 
@@ -85,12 +88,12 @@ GpuReflectorCubeMap uploadReflectorCubeMap(const gpu::Context& ctx, VkCommandPoo
   gpu::SamplerDesc desc;
   desc.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   desc.maxLod = 0.0f;
-  gpuCube.sampler = gpu::createSampler(ctx.device, desc);
+  gpuCube.sampler = gpu::createSampler(ctx.device, desc, ctx.allocationCallbacks);
   return gpuCube;
 }
 
 void destroyReflectorCubeMap(VkDevice device, GpuReflectorCubeMap& cube) {
-  vkDestroySampler(device, cube.sampler, nullptr);
+  vkDestroySampler(device, cube.sampler, cube.image.source.callbacks);  // the image's, the context's
   gpu::destroyImage(device, cube.image);
   cube = {};
 }

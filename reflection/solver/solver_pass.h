@@ -34,12 +34,14 @@ struct SolverPass {
   // [solver SPEC_SOLVER_*][reflector SPEC_REFLECTOR_*][side SPEC_MIRROR_*]
   VkPipeline pipelines[2][3][2] = {};
   uint32_t maxGroupsPerDispatch = 0;
+  const VkAllocationCallbacks* callbacks = nullptr;  // the context's, for every object above
 };
 
 SolverPass createSolverPass(const gpu::Context& ctx);
 void destroySolverPass(VkDevice device, SolverPass& pass);
 
-// The reflector's cube map on the GPU: RGBA32F, linear filtering, clamped.
+// The reflector's cube map on the GPU: RGBA32F, linear filtering, clamped. Its
+// sampler is created with the image's allocation callbacks.
 struct GpuReflectorCubeMap {
   gpu::Image image;
   VkSampler sampler = VK_NULL_HANDLE;
