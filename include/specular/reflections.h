@@ -40,7 +40,14 @@
  * boundary. On failure the outputs are left null/zero, nothing was recorded
  * into a command buffer that the host must undo (a failed
  * specularRecordFrame records nothing), and the log callback (if any) gets one
- * line naming the input and the problem.
+ * line naming the input and the problem. Out of device memory (the context's
+ * deviceMemoryBudget, or the device itself) is
+ * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY, its line naming what was being
+ * allocated and its size (e.g. "frame slot 0, reflector 2: solver results of
+ * 76800 world vertices (2457600 bytes): ..."); nothing leaks, and the context
+ * stays usable: a later frame that fits records normally. A frame whose
+ * per-vertex buffers exceed the device's maxStorageBufferRange fails the same
+ * way, naming the byte size.
  *
  * ---------------------------------------------------------------------------
  * Conventions
@@ -286,8 +293,10 @@ typedef struct SpecularContextDesc {
                                 needs graphics and compute */
   PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required */
   PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required */
-  const VkAllocationCallbacks* allocationCallbacks; /* optional; must outlive the context (see
-                                                       the version 0.1 limits below) */
+  /* Optional: passed to every vkCreate* / vkDestroy* / vkAllocateMemory /
+   * vkFreeMemory the module makes on `device`; must outlive the context.
+   * specularDestroyContext frees everything allocated through them. */
+  const VkAllocationCallbacks* allocationCallbacks;
   VkPipelineCache pipelineCache; /* optional; used for every pipeline the module creates */
 
   uint32_t framesInFlight; /* N frame slots, 1 to 8 */
@@ -323,14 +332,16 @@ typedef struct SpecularContextDesc {
  * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
  * requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT otherwise), and
  * creates its pipelines. Records and submits nothing.
- * Version 0.1 limits, stated so a host can rely on them (the ABI stays when
- * they go): physical-device queries go through getInstanceProcAddr, but
+ * Device memory: a few blocks of memoryBlockSize per memory type, with
+ * allocationCallbacks, within deviceMemoryBudget (see SpecularContextDesc);
+ * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY when the budget (or the device) cannot
+ * hold the context's own stand-in images.
+ * Limits of this version, stated so a host can rely on them (the ABI stays
+ * when they go): physical-device queries go through getInstanceProcAddr, but
  * device-level calls use the Vulkan loader's exported entry points (libvulkan,
  * which dispatch on the VkDevice, so any device made through the loader
- * works; a host that bypasses the loader is not supported yet);
- * allocationCallbacks are accepted but not yet passed on (null is used);
- * memoryBlockSize is read but each resource still gets its own allocation;
- * the solver's own compute pipelines do not use pipelineCache (the others do). */
+ * works; a host that bypasses the loader is not supported yet); the solver's
+ * own compute pipelines do not use pipelineCache (the others do). */
 SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
 
 /* Destroys the context and everything still alive that was created from it.

@@ -15,21 +15,26 @@
 namespace spec::reflection::api {
 namespace {
 
+// A storage buffer beyond maxStorageBufferRange could not be bound: refused
+// by its size, as a scene too large for the device.
+void checkStorageRange(const gpu::Context& ctx, VkDeviceSize bytes, const std::string& what) {
+  const VkDeviceSize range = ctx.properties.limits.maxStorageBufferRange;
+  if (bytes > range)
+    apiFail(SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY,
+            what + " (" + std::to_string(bytes) + " bytes) exceed the device's maxStorageBufferRange (" +
+                std::to_string(range) + " bytes): the frame has too many vertices or indices");
+}
+
 // Grows `buffer` to hold `bytes` (with headroom, so a scene that grows slowly
 // does not reallocate every frame). Empty arrays still get 16 bytes: Vulkan has
 // no empty buffers, and a descriptor needs one.
-// A storage buffer beyond maxStorageBufferRange could not be bound: refused
-// by its size, as a scene too large for the device.
 void ensureBuffer(const gpu::Context& ctx, gpu::Buffer& buffer, VkDeviceSize bytes,
                   VkBufferUsageFlags usage, gpu::MemoryDomain domain, const std::string& what) {
   bytes = std::max<VkDeviceSize>(bytes, 16);
   if (buffer.buffer && buffer.size >= bytes) return;
   if (buffer.buffer) gpu::destroyBuffer(ctx.device, buffer);
   const VkDeviceSize range = ctx.properties.limits.maxStorageBufferRange;
-  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && bytes > range)
-    apiFail(SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY,
-            what + " (" + std::to_string(bytes) + " bytes) exceed the device's maxStorageBufferRange (" +
-                std::to_string(range) + " bytes): the frame has too many vertices or indices");
+  if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) checkStorageRange(ctx, bytes, what);
   allocating(what + " (" + std::to_string(bytes) + " bytes)", [&] {
     buffer = gpu::createBuffer(ctx, std::min(bytes + bytes / 2, std::max(range, bytes)), usage, domain);
   });
@@ -90,11 +95,19 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
   ensureBuffer(ctx, slot.initialCommands,
                VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand), 0, kUpload,
                name + "'s draw commands");
+  // The largest per-reflector buffers, refused before any of them is allocated.
+  const std::string vertices = " of " + std::to_string(needs.worldVertices) + " world vertices";
+  const std::string indices = " of " + std::to_string(needs.indices) + " indices";
+  if (needs.reflectors > 0) {
+    checkStorageRange(ctx, VkDeviceSize(needs.worldVertices) * sizeof(gpu_shared::SolverResult),
+                      name + ": solver results" + vertices);
+    checkStorageRange(ctx, VkDeviceSize(needs.indices) * sizeof(uint32_t),
+                      name + ": compacted indices" + indices);
+  }
   if (slot.reflectors.size() < needs.reflectors) slot.reflectors.resize(needs.reflectors);
   for (uint32_t i = 0; i < needs.reflectors; ++i) {
     SlotReflector& r = slot.reflectors[i];
     const std::string reflector = name + ", reflector " + std::to_string(i) + ": ";
-    const std::string vertices = " of " + std::to_string(needs.worldVertices) + " world vertices";
     ensureBuffer(ctx, r.local, VkDeviceSize(needs.worldVertices) * sizeof(glm::vec4), kStorage,
                  kDevice, reflector + "local positions" + vertices);
     ensureBuffer(ctx, r.results,
@@ -106,7 +119,7 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
                  reflector + "draw commands");
     ensureBuffer(ctx, r.compacted, VkDeviceSize(needs.indices) * sizeof(uint32_t),
                  kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice,
-                 reflector + "compacted indices of " + std::to_string(needs.indices) + " indices");
+                 reflector + "compacted indices" + indices);
   }
 
   // Per reflector: a compute set, a draw set and a solver set; plus the mesh

@@ -213,5 +213,35 @@ TEST_F(ApiMemoryTest, ABudgetTooSmallForTheSceneIsANamedOutOfMemoryError) {
   EXPECT_TRUE(allocator.live.empty()) << allocator.live.size() << " host allocations left";
 }
 
+TEST_F(ApiMemoryTest, AFrameBeyondTheStorageBufferRangeIsRefusedByItsSize) {
+  SpecularContextDesc d = contextDesc(1);
+  SpecularContext context = nullptr;
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  createObjects(context);
+  // One reflector's solver results (32 bytes a world vertex) just beyond the
+  // device's maxStorageBufferRange, from instances of a 128 x 128 grid.
+  MemoryHost big = createMemoryHost(ctx(), 128);
+  const SpecularMeshDesc bigDesc = gridMeshDesc(big);
+  SpecularMesh bigMesh = nullptr;
+  ASSERT_EQ(specularCreateMesh(context, &bigDesc, &bigMesh), SPECULAR_SUCCESS);
+  const uint64_t range = ctx().properties.limits.maxStorageBufferRange;
+  const uint32_t instances = uint32_t(range / 32 / big.vertexCount + 1);
+  const uint64_t vertices = uint64_t(instances) * big.vertexCount;
+  MemoryFrame f = memoryFrame(big, bigMesh, shape, instances, 1, 0);
+  EXPECT_EQ(recordMemoryFrame(ctx(), commandPool(), big, context, f, nullptr),
+            SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY);
+  ASSERT_EQ(log.size(), 1u);
+  const std::string expected = "solver results of " + std::to_string(vertices) +
+                               " world vertices (" + std::to_string(vertices * 32) + " bytes)";
+  EXPECT_NE(log.back().find(expected), std::string::npos) << log.back();
+  EXPECT_NE(log.back().find("maxStorageBufferRange"), std::string::npos) << log.back();
+  // Refused before anything of that size was allocated; a frame that fits works.
+  SpecularFrameStats stats{SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats)};
+  ASSERT_EQ(frame(context, 2, 1, 0, &stats), SPECULAR_SUCCESS) << log.back();
+  EXPECT_LT(stats.memoryBlockBytes, vertices * 16);
+  specularDestroyContext(context);
+  destroyMemoryHost(device(), big);
+}
+
 }  // namespace
 }  // namespace spec::api_test
