@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -154,33 +155,62 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
                      GpuReflectorCubeMap& cube) {
   checkCubeFaceSize(faceSize);
   const VkDevice device = c.gpu.device;
-  cube.image = gpu::createCubeImage(c.gpu, faceSize, VK_FORMAT_R32G32B32A32_SFLOAT,
-                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT);
+  const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
+  // What the build uses, released with the next recorded frame's slot; queued
+  // before it is created, so that a failure half-way (out of memory) leaks
+  // nothing either. The cube map itself is the caller's to destroy.
+  struct BuildResources {
+    VkDevice device;
+    const VkAllocationCallbacks* cb;
+    VkImageView layers = VK_NULL_HANDLE;
+    gpu::Buffer entry, tiles;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+  };
+  auto build = std::make_shared<BuildResources>(BuildResources{device, cb});
+  c.pendingReleases.push_back([build] {
+    if (build->pool) vkDestroyDescriptorPool(build->device, build->pool, build->cb);
+    if (build->layers) vkDestroyImageView(build->device, build->layers, build->cb);
+    if (build->entry.buffer) gpu::destroyBuffer(build->device, build->entry);
+    if (build->tiles.buffer) gpu::destroyBuffer(build->device, build->tiles);
+  });
+
+  const uint64_t cubeBytes = uint64_t(faceSize) * faceSize * 6 * 16;
+  allocating("the mesh reflector's " + std::to_string(faceSize) + "^2 x 6 RGBA32F cube map (" +
+                 std::to_string(cubeBytes) + " bytes)",
+             [&] {
+               cube.image = gpu::createCubeImage(
+                   c.gpu, faceSize, VK_FORMAT_R32G32B32A32_SFLOAT,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT);
+             });
   gpu::SamplerDesc sampler;
   sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   sampler.maxLod = 0.0f;
-  const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
   cube.sampler = gpu::createSampler(device, sampler, cb);
 
-  const VkImageView layers = gpu::createImageView(device, cube.image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
-                                                  VK_FORMAT_R32G32B32A32_SFLOAT,
-                                                  VK_IMAGE_ASPECT_COLOR_BIT, 0, 6, 0, 1, cb);
-  gpu::Buffer entry = gpu::createBuffer(c.gpu, sizeof(gpu_shared::HostInstance),
-                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
+  build->layers = gpu::createImageView(device, cube.image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                                       VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_ASPECT_COLOR_BIT, 0,
+                                       6, 0, 1, cb);
+  const VkImageView layers = build->layers;
+  allocating("the mesh reflector's cube-map build buffers (" +
+                 std::to_string(sizeof(gpu_shared::HostInstance) + bins.size() * sizeof(uint32_t)) +
+                 " bytes)",
+             [&] {
+               build->entry =
+                   gpu::createBuffer(c.gpu, sizeof(gpu_shared::HostInstance),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
+               build->tiles =
+                   gpu::createBuffer(c.gpu, bins.size() * sizeof(uint32_t),
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
+             });
+  const gpu::Buffer& entry = build->entry;
+  const gpu::Buffer& tiles = build->tiles;
   const gpu_shared::HostInstance instance = drawEntry(mesh, glm::mat4(1.0f), SpecularMaterial{}, 0, 0);
   std::memcpy(entry.mapped, &instance, sizeof(instance));
-  gpu::Buffer tiles = gpu::createBuffer(c.gpu, bins.size() * sizeof(uint32_t),
-                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
   std::memcpy(tiles.mapped, bins.data(), bins.size() * sizeof(uint32_t));
   const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
                                         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
-  const VkDescriptorPool pool = gpu::createDescriptorPool(device, 2, sizes, cb);
-  c.pendingReleases.push_back([device, cb, layers, entry, tiles, pool]() mutable {
-    vkDestroyDescriptorPool(device, pool, cb);
-    vkDestroyImageView(device, layers, cb);
-    gpu::destroyBuffer(device, entry);
-    gpu::destroyBuffer(device, tiles);
-  });
+  build->pool = gpu::createDescriptorPool(device, 2, sizes, cb);
+  const VkDescriptorPool pool = build->pool;
 
   const SpecularMeshDesc& d = mesh.desc;
   const VkDescriptorSet meshSet = gpu::allocateDescriptorSet(device, pool, c.pipelines.meshSet);

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/commands.h"
 #include "specular/reflections.h"
 #include "tests/api/api_memory_host.h"
 #include "tests/api/api_test_host.h"
@@ -241,6 +243,65 @@ TEST_F(ApiMemoryTest, AFrameBeyondTheStorageBufferRangeIsRefusedByItsSize) {
   EXPECT_LT(stats.memoryBlockBytes, vertices * 16);
   specularDestroyContext(context);
   destroyMemoryHost(device(), big);
+}
+
+TEST_F(ApiMemoryTest, AMeshReflectorsCubeMapOverTheBudgetIsNamedAndLeaksNothing) {
+  CountingAllocator allocator;
+  const VkAllocationCallbacks callbacks = allocator.callbacks();
+  SpecularContextDesc d = contextDesc(1);
+  d.allocationCallbacks = &callbacks;
+  d.deviceMemoryBudget = 1u << 20;
+  SpecularContext context = nullptr;
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  // An octahedron around the origin (closed, star-shaped), position = normal.
+  const std::vector<float> positions = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+  const std::vector<uint32_t> indices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4,
+                                         2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+  std::vector<float> interleaved;
+  for (size_t v = 0; v < 6; ++v)
+    for (int twice = 0; twice < 2; ++twice)
+      interleaved.insert(interleaved.end(), positions.begin() + 3 * v, positions.begin() + 3 * v + 3);
+  gpu::Buffer vertices = gpu::createBuffer(ctx(), interleaved.size() * sizeof(float),
+                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
+  std::memcpy(vertices.mapped, interleaved.data(), interleaved.size() * sizeof(float));
+  gpu::Buffer indexBuffer = gpu::createBuffer(ctx(), indices.size() * sizeof(uint32_t),
+                                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, gpu::MemoryDomain::Upload);
+  std::memcpy(indexBuffer.mapped, indices.data(), indices.size() * sizeof(uint32_t));
+  SpecularMeshDesc meshDesc{SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(SpecularMeshDesc)};
+  meshDesc.vertexCount = 6;
+  meshDesc.positions = {vertices.buffer, 0, 24, VK_FORMAT_R32G32B32_SFLOAT};
+  meshDesc.normals = {vertices.buffer, 12, 24, VK_FORMAT_R32G32B32_SFLOAT};
+  meshDesc.indexBuffer = indexBuffer.buffer;
+  meshDesc.indexType = VK_INDEX_TYPE_UINT32;
+  meshDesc.indexCount = uint32_t(indices.size());
+  meshDesc.closed = VK_TRUE;
+  SpecularMesh octahedron = nullptr;
+  ASSERT_EQ(specularCreateMesh(context, &meshDesc, &octahedron), SPECULAR_SUCCESS);
+
+  SpecularReflectorShapeDesc shapeDesc{SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC,
+                                       sizeof(SpecularReflectorShapeDesc)};
+  shapeDesc.kind = SPECULAR_REFLECTOR_MESH;
+  shapeDesc.mesh = octahedron;
+  shapeDesc.cpuPositions = positions.data();
+  shapeDesc.cpuIndices = indices.data();
+  // 256^2 x 6 RGBA32F texels: 6 MiB, over the 1 MiB budget; 32^2: 96 KiB.
+  shapeDesc.cubeFaceSize = 256;
+  SpecularReflectorShape meshShape = nullptr;
+  gpu::submitAndWait(ctx(), commandPool(), [&](VkCommandBuffer cmd) {
+    shapeDesc.uploadCommandBuffer = cmd;
+    EXPECT_EQ(specularCreateReflectorShape(context, &shapeDesc, &meshShape),
+              SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY);
+    shapeDesc.cubeFaceSize = 32;
+    EXPECT_EQ(specularCreateReflectorShape(context, &shapeDesc, &meshShape), SPECULAR_SUCCESS)
+        << log.back();
+  });
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log.front().find("cube map (6291456 bytes)"), std::string::npos) << log.front();
+  EXPECT_NE(meshShape, nullptr);
+  specularDestroyContext(context);
+  EXPECT_TRUE(allocator.live.empty()) << allocator.live.size() << " host allocations left";
+  gpu::destroyBuffer(device(), vertices);
+  gpu::destroyBuffer(device(), indexBuffer);
 }
 
 }  // namespace
