@@ -40,7 +40,14 @@
  * boundary. On failure the outputs are left null/zero, nothing was recorded
  * into a command buffer that the host must undo (a failed
  * specularRecordFrame records nothing), and the log callback (if any) gets one
- * line naming the input and the problem.
+ * line naming the input and the problem. Out of device memory (the context's
+ * deviceMemoryBudget, or the device itself) is
+ * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY, its line naming what was being
+ * allocated and its size (e.g. "frame slot 0, reflector 2: solver results of
+ * 76800 world vertices (2457600 bytes): ..."); nothing leaks, and the context
+ * stays usable: a later frame that fits records normally. A frame whose
+ * per-vertex buffers exceed the device's maxStorageBufferRange fails the same
+ * way, naming the byte size.
  *
  * ---------------------------------------------------------------------------
  * Conventions
@@ -286,8 +293,10 @@ typedef struct SpecularContextDesc {
                                 needs graphics and compute */
   PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required */
   PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required */
-  const VkAllocationCallbacks* allocationCallbacks; /* optional; must outlive the context (see
-                                                       the version 0.1 limits below) */
+  /* Optional: passed to every vkCreate* / vkDestroy* / vkAllocateMemory /
+   * vkFreeMemory the module makes on `device`; must outlive the context.
+   * specularDestroyContext frees everything allocated through them. */
+  const VkAllocationCallbacks* allocationCallbacks;
   VkPipelineCache pipelineCache; /* optional; used for every pipeline the module creates */
 
   uint32_t framesInFlight; /* N frame slots, 1 to 8 */
@@ -299,27 +308,40 @@ typedef struct SpecularContextDesc {
   uint32_t maxIterations; /* 1 to 1000; 0: 24 */
   float tolerancePixels;  /* stop when a step moves P less than this, in (0, 100]; 0: 0.25 */
 
-  /* Device memory: the module is to allocate blocks of this many bytes and
-   * sub-allocate its buffers and images from them (0: 64 MiB); see the
-   * version 0.1 limits at specularCreateContext. */
+  /* Device memory: the module allocates blocks of this many bytes (0: 64 MiB)
+   * per memory type and sub-allocates its buffers and images from them
+   * (honouring alignment and bufferImageGranularity); a resource larger than a
+   * block gets one of its own, freed with it. Blocks are returned to the
+   * device at specularDestroyContext. */
   VkDeviceSize memoryBlockSize;
 
   PFN_specularLog log; /* optional */
   void* logUserData;
+
+  /* Fields added after version 0.1 (an older host's structSize ends before
+   * them: they read as zero, their default). */
+
+  /* The most bytes of device memory the module holds in all its blocks; 0: no
+   * limit but the device's. A buffer or image that would exceed it fails with
+   * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
+   * its size (see "Errors"). */
+  VkDeviceSize deviceMemoryBudget;
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan
  * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
  * requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT otherwise), and
  * creates its pipelines. Records and submits nothing.
- * Version 0.1 limits, stated so a host can rely on them (the ABI stays when
- * they go): physical-device queries go through getInstanceProcAddr, but
+ * Device memory: a few blocks of memoryBlockSize per memory type, with
+ * allocationCallbacks, within deviceMemoryBudget (see SpecularContextDesc);
+ * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY when the budget (or the device) cannot
+ * hold the context's own stand-in images.
+ * Limits of this version, stated so a host can rely on them (the ABI stays
+ * when they go): physical-device queries go through getInstanceProcAddr, but
  * device-level calls use the Vulkan loader's exported entry points (libvulkan,
  * which dispatch on the VkDevice, so any device made through the loader
- * works; a host that bypasses the loader is not supported yet);
- * allocationCallbacks are accepted but not yet passed on (null is used);
- * memoryBlockSize is read but each resource still gets its own allocation;
- * the solver's own compute pipelines do not use pipelineCache (the others do). */
+ * works; a host that bypasses the loader is not supported yet); the solver's
+ * own compute pipelines do not use pipelineCache (the others do). */
 SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
 
 /* Destroys the context and everything still alive that was created from it.
@@ -550,6 +572,13 @@ typedef struct SpecularFrameStats {
   uint32_t structSize;
   uint32_t reflectorsOnScreen; /* reflectors whose bounds met the view, solved and drawn */
   uint32_t solvedVertices;     /* world vertices solved (all reflectors) */
+
+  /* Fields added after version 0.1 (written only when structSize holds them):
+   * the context's device memory after this frame. */
+  uint32_t memoryAllocateCalls; /* vkAllocateMemory calls since specularCreateContext */
+  uint32_t memoryBlocks;        /* device-memory blocks held now */
+  VkDeviceSize memoryBlockBytes; /* bytes in those blocks */
+  VkDeviceSize memoryUsedBytes;  /* bytes of them sub-allocated to live buffers and images */
 } SpecularFrameStats;
 
 /* Records the whole method for one frame into `commandBuffer` (outside any

@@ -13,6 +13,7 @@
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/image.h"
+#include "engine/gpu/memory_pool.h"
 #include "reflection/solver/reflector_model.h"
 #include "reflection/solver/solver_options.h"
 #include "reflection/solver/solver_pass.h"
@@ -93,12 +94,15 @@ struct Pipelines {
   VkDescriptorSetLayout cubeBuildSet = VK_NULL_HANDLE;
   VkPipelineLayout cubeBuildLayout = VK_NULL_HANDLE;
   VkPipeline cubeBuild = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks = nullptr;  // the host's, for every object above
 };
 
 }  // namespace spec::reflection::api
 
 struct SpecularContext_T {
   SpecularContextDesc desc{};
+  // Every buffer and image of the context is a range of its blocks (gpu.memoryPool).
+  std::unique_ptr<spec::gpu::MemoryPool> memoryPool;
   spec::gpu::Context gpu;  // the host's handles, not owned
   spec::reflection::SolverOptions solver;
   VkFormat depthStencilFormat = VK_FORMAT_UNDEFINED;
