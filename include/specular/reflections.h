@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 1, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 2, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -318,7 +318,7 @@ typedef struct SpecularContextDesc {
   PFN_specularLog log; /* optional */
   void* logUserData;
 
-  /* Fields added after version 0.1 (an older host's structSize ends before
+  /* Fields added in version 0.2 (an older host's structSize ends before
    * them: they read as zero, their default). */
 
   /* The most bytes of device memory the module holds in all its blocks; 0: no
@@ -439,7 +439,7 @@ typedef struct SpecularReflectorShapeDesc {
    * the same queue, with the mesh's buffers already written. */
   VkCommandBuffer uploadCommandBuffer;
 
-  /* SPHERE, ELLIPSOID (added after 0.1.0: a host that sets a smaller
+  /* SPHERE, ELLIPSOID (added in 0.2: a host that sets a smaller
    * structSize gets zero here): an open reflector, a mesh covering only part
    * of the surface (a bowl), is the part n . (P - origin) <= clipPlane[3] of
    * it, n = (clipPlane[0], [1], [2]) a unit vector in object space (origin: the
@@ -573,7 +573,7 @@ typedef struct SpecularFrameStats {
   uint32_t reflectorsOnScreen; /* reflectors whose bounds met the view, solved and drawn */
   uint32_t solvedVertices;     /* world vertices solved (all reflectors) */
 
-  /* Fields added after version 0.1 (written only when structSize holds them):
+  /* Fields added in version 0.2 (written only when structSize holds them):
    * the context's device memory after this frame. */
   uint32_t memoryAllocateCalls; /* vkAllocateMemory calls since specularCreateContext */
   uint32_t memoryBlocks;        /* device-memory blocks held now */
