@@ -25,6 +25,7 @@ endif()
 if(SPECULAR_WERROR)
   add_compile_options(-Werror)
 endif()
+include(cmake/SpecularSanitize.cmake)  # SPECULAR_SANITIZE, SPECULAR_FUZZ
 
 # Every dependency comes from Debian's packages; see third_party_notes/.
 find_package(Vulkan 1.3 REQUIRED)

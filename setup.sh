@@ -5,6 +5,11 @@
 #                     environment map and the Embree reference)
 #   ./setup.sh test   install what is missing, build, run the whole test suite
 #   ./setup.sh build  install what is missing and build only
+#   ./setup.sh sanitize  build in build-sanitize/ with AddressSanitizer and
+#                     UndefinedBehaviorSanitizer (SPECULAR_SANITIZE) and run the
+#                     whole test suite there; any report fails its test
+#   ./setup.sh fuzz   build the libFuzzer targets with clang in build-fuzz/
+#                     (SPECULAR_FUZZ) and run each for FUZZ_SECONDS (default 60)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -15,12 +20,18 @@ PACKAGES=(
   libglm-dev libtinygltf-dev libopenexr-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev libstb-dev nlohmann-json3-dev
 )
+# Only `sanitize` and `fuzz` need these: clang with libFuzzer and its sanitizer
+# runtimes (GCC's come with g++), and llvm-symbolizer for file:line in reports.
+SANITIZER_PACKAGES=(clang libclang-rt-14-dev llvm)
 BUILD_DIR=${BUILD_DIR:-build}
+SANITIZE_DIR=${SANITIZE_DIR:-build-sanitize}
+FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
+FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 LAVAPIPE_ICD=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
 
 install_packages() {
   local missing=()
-  for package in "${PACKAGES[@]}"; do
+  for package in "$@"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
       missing+=("$package")
   done
@@ -37,6 +48,18 @@ build() {
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 }
 
+# Optimised with debug info, so reports name file and line and the suite stays fast.
+build_sanitized() {
+  cmake -S . -B "$SANITIZE_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECULAR_SANITIZE=ON
+  cmake --build "$SANITIZE_DIR" -j "$(nproc)"
+}
+
+build_fuzzers() {
+  cmake -S . -B "$FUZZ_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECULAR_FUZZ=ON \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++
+  cmake --build "$FUZZ_DIR" -j "$(nproc)" --target specular_fuzzers
+}
+
 # Without a GPU, Debian's Intel and Radeon ICDs only fail; prefer lavapipe then.
 use_lavapipe_without_gpu() {
   if [ -z "${VK_ICD_FILENAMES:-}" ] && [ ! -e /dev/dri/renderD128 ] && [ ! -e /dev/nvidia0 ]; then
@@ -46,7 +69,7 @@ use_lavapipe_without_gpu() {
 
 case "${1:-}" in
   run)
-    install_packages
+    install_packages "${PACKAGES[@]}"
     build
     use_lavapipe_without_gpu
     mkdir -p out
@@ -56,16 +79,26 @@ case "${1:-}" in
     echo "setup: wrote out/sample.exr, out/sample.png and out/compare.png"
     ;;
   test)
-    install_packages
+    install_packages "${PACKAGES[@]}"
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)"
     ;;
   build)
-    install_packages
+    install_packages "${PACKAGES[@]}"
     build
     ;;
+  sanitize)
+    install_packages "${PACKAGES[@]}" "${SANITIZER_PACKAGES[@]}"
+    build_sanitized
+    ctest --test-dir "$SANITIZE_DIR" --output-on-failure -j "$(nproc)"
+    ;;
+  fuzz)
+    install_packages "${PACKAGES[@]}" "${SANITIZER_PACKAGES[@]}"
+    build_fuzzers
+    tests/fuzz/run_fuzzers.sh "$FUZZ_DIR" "$FUZZ_SECONDS"
+    ;;
   *)
-    echo "usage: ./setup.sh run|test|build" >&2
+    echo "usage: ./setup.sh run|test|build|sanitize|fuzz" >&2
     exit 2
     ;;
 esac

@@ -17,6 +17,7 @@ function(specular_add_test name)
   if(SPECULAR_TEST_ICD)
     list(APPEND env "VK_ICD_FILENAMES=${SPECULAR_TEST_ICD}")
   endif()
+  list(APPEND env ${SPECULAR_SANITIZER_TEST_ENV})  # empty unless SPECULAR_SANITIZE
   # CMake 3.25's gtest_discover_tests flattens a list-valued ENVIRONMENT to its
   # first entry, so the environment is set by running each test (and its
   # discovery) through `cmake -E env` instead.
@@ -34,3 +35,6 @@ add_subdirectory(samples)
 add_subdirectory(reference)
 add_subdirectory(passes)
 add_subdirectory(integration)
+if(SPECULAR_FUZZ)
+  add_subdirectory(fuzz)  # libFuzzer targets, run by tests/fuzz/run_fuzzers.sh
+endif()
