@@ -8,6 +8,9 @@
 //               an offset data window) through OpenEXR itself
 //   cli/        argument lists, NUL-separated, as the CLI fuzzer splits them
 //   solver/     SolverFuzzHeader + vertices (solver_fuzz_input.h)
+// Inputs that once made a target fail are kept too (named repro_*), so a
+// fixed defect stays fixed: binary ones are built here, text ones live in
+// tests/fuzz/reproducers/<target>/.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -286,6 +289,28 @@ void writeSolverSeeds(const fs::path& dir) {
   }
 }
 
+// ---- reproducers of findings -------------------------------------------------
+
+void writeReproducers(const fs::path& out) {
+  // A 38-byte file whose header declares a 1.75 GiB attribute of unknown type:
+  // OpenEXR 3.1's InputFile allocates the declared size before reading it.
+  std::string exr = "\x76\x2f\x31\x01";  // magic
+  exr += std::string("\x02\x00\x00\x00", 4);  // version 2, scan lines
+  exr += std::string("comment\0opaque\0", 15);
+  const int32_t hugeSize = 0x70000000;
+  exr.append(reinterpret_cast<const char*>(&hugeSize), 4);
+  exr += std::string(16, '\0');
+  writeText(out / "exr" / "repro_huge_attribute.exr", exr);
+
+  // A finite eye so far away (1.2e35) that |E - O| overflows to infinity: the
+  // direction towards it becomes 0, and the cube-map lookup converts NaN to int.
+  fuzz::SolverFuzzHeader farEye = sphereHeader();
+  farEye.reflector = uint8_t(fuzz::FuzzReflector::CubeMapEllipsoid);
+  farEye.eye[0] = -1.2e35f;
+  farEye.eye[1] = farEye.eye[2] = 0.0f;
+  writeSolverSeed(out / "solver" / "repro_far_eye_cube_map", farEye, {{2.0f, 0.5f, 0.0f}});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -300,6 +325,7 @@ int main(int argc, char** argv) {
     writeExrSeeds(out / "exr");
     writeCliSeeds(out / "cli");
     writeSolverSeeds(out / "solver");
+    writeReproducers(out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "specular_fuzz_corpus: %s\n", e.what());
     return 1;
