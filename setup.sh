@@ -48,10 +48,11 @@ build() {
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 }
 
-# Optimised with debug info, so reports name file and line and the suite stays fast.
+# Optimised with debug info, so reports name file and line and the suite stays
+# fast; only what ctest runs (no benchmarks or timing tools).
 build_sanitized() {
   cmake -S . -B "$SANITIZE_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECULAR_SANITIZE=ON
-  cmake --build "$SANITIZE_DIR" -j "$(nproc)"
+  cmake --build "$SANITIZE_DIR" -j "$(nproc)" --target specular_tests
 }
 
 build_fuzzers() {

@@ -35,16 +35,8 @@ endif()
 add_compile_options(${SPECULAR_SANITIZER_FLAGS})
 add_link_options(${SPECULAR_SANITIZER_FLAGS})
 
-# A dlclose that does nothing, preloaded only in the sanitizer run: the Vulkan
-# loader unloads the validation layer and the driver in vkDestroyInstance, before
-# LeakSanitizer checks at exit, and the stacks of what they leaked then point
-# into unmapped memory that no suppression can name. Kept loaded, they are
-# suppressed by library name (tests/sanitizers/lsan.supp). Not instrumented: it
-# must not need the sanitizer runtime that it is preloaded beside.
-add_library(specular_no_dlclose SHARED ${PROJECT_SOURCE_DIR}/tests/sanitizers/no_dlclose.c)
-set_target_properties(specular_no_dlclose PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra" LINK_OPTIONS "")
-
-# GCC links the ASan runtime as a shared library, which must come first in the
+# What each test runs with: the no-op dlclose (built in tests/sanitizers/, see
+# there why) preloaded, the options, and the leak suppressions. GCC links the ASan runtime as a shared library, which must come first in the
 # list of loaded objects: preload it ahead of the no-op dlclose. (Clang links it
 # statically into each executable, already first.)
 set(preload "")

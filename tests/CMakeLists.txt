@@ -5,6 +5,10 @@ include(GoogleTest)
 set(SPECULAR_TEST_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE STRING
     "Vulkan ICD manifest the tests run on (empty: the loader's choice)")
 
+# `cmake --build <dir> --target specular_tests` builds what ctest runs and no
+# benchmark or timing tool (the sanitizer build uses it).
+add_custom_target(specular_tests)
+
 # specular_add_test(<name> SOURCES ... LIBS ...): one GoogleTest binary whose
 # tests ctest lists one by one. Test data written on failure goes to
 # ${CMAKE_BINARY_DIR}/test-output/<name>/.
@@ -12,6 +16,7 @@ function(specular_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main specular_base)
+  add_dependencies(specular_tests ${name})
   set(env "SPECULAR_TEST_OUTPUT=${CMAKE_BINARY_DIR}/test-output/${name}"
           "SPECULAR_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   if(SPECULAR_TEST_ICD)
@@ -35,6 +40,9 @@ add_subdirectory(samples)
 add_subdirectory(reference)
 add_subdirectory(passes)
 add_subdirectory(integration)
+if(SPECULAR_SANITIZE)
+  add_subdirectory(sanitizers)  # the no-op dlclose of the sanitizer run, and its canaries
+endif()
 if(SPECULAR_FUZZ)
   add_subdirectory(fuzz)  # libFuzzer targets, run by tests/fuzz/run_fuzzers.sh
 endif()
