@@ -291,16 +291,42 @@ void writeSolverSeeds(const fs::path& dir) {
 
 // ---- reproducers of findings -------------------------------------------------
 
+// One EXR header attribute: name, type name, size, value (little-endian host).
+std::string exrAttribute(const std::string& name, const std::string& type, const std::string& value) {
+  const int32_t size = int32_t(value.size());
+  return name + '\0' + type + '\0' + std::string(reinterpret_cast<const char*>(&size), 4) + value;
+}
+
+template <typename... T>
+std::string littleEndian(T... values) {
+  std::string bytes;
+  (bytes.append(reinterpret_cast<const char*>(&values), sizeof(values)), ...);
+  return bytes;
+}
+
 void writeReproducers(const fs::path& out) {
-  // A 38-byte file whose header declares a 1.75 GiB attribute of unknown type:
+  const std::string exrStart = std::string("\x76\x2f\x31\x01\x02\x00\x00\x00", 8);  // magic, version 2
+
+  // A 43-byte file whose header declares a 1.75 GiB attribute of unknown type:
   // OpenEXR 3.1's InputFile allocates the declared size before reading it.
-  std::string exr = "\x76\x2f\x31\x01";  // magic
-  exr += std::string("\x02\x00\x00\x00", 4);  // version 2, scan lines
-  exr += std::string("comment\0opaque\0", 15);
   const int32_t hugeSize = 0x70000000;
-  exr.append(reinterpret_cast<const char*>(&hugeSize), 4);
-  exr += std::string(16, '\0');
-  writeText(out / "exr" / "repro_huge_attribute.exr", exr);
+  writeText(out / "exr" / "repro_huge_attribute.exr",
+            exrStart + "comment" + '\0' + "opaque" + '\0' + littleEndian(hugeSize) + std::string(16, '\0'));
+
+  // A valid header for one ZIP-compressed row 2^24 pixels wide: InputFile's
+  // constructor allocates the decompression buffer (16 lines, 512 MiB) before
+  // readExr sees the data window.
+  const std::string channels = std::string("R\0", 2) + littleEndian(int32_t(1), int32_t(0), int32_t(1), int32_t(1)) + '\0';
+  const std::string wide = littleEndian(int32_t(-16777216), int32_t(0), int32_t(-1), int32_t(0));
+  writeText(out / "exr" / "repro_wide_line.exr",
+            exrStart + exrAttribute("channels", "chlist", channels) +
+                exrAttribute("compression", "compression", std::string(1, '\x03')) +
+                exrAttribute("dataWindow", "box2i", wide) + exrAttribute("displayWindow", "box2i", wide) +
+                exrAttribute("lineOrder", "lineOrder", std::string(1, '\0')) +
+                exrAttribute("pixelAspectRatio", "float", littleEndian(1.0f)) +
+                exrAttribute("screenWindowCenter", "v2f", littleEndian(0.0f, 0.0f)) +
+                exrAttribute("screenWindowWidth", "float", littleEndian(1.0f)) + '\0' +
+                littleEndian(int64_t(0)));
 
   // A finite eye so far away (1.2e35) that |E - O| overflows to infinity: the
   // direction towards it becomes 0, and the cube-map lookup converts NaN to int.
