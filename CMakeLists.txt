@@ -25,6 +25,7 @@ endif()
 if(SPECULAR_WERROR)
   add_compile_options(-Werror)
 endif()
+include(cmake/SpecularSanitize.cmake)  # SPECULAR_SANITIZE, SPECULAR_FUZZ
 
 # What to build. A host engine that only wants the reflection module turns all
 # three off and needs neither Embree, OpenEXR, GTest nor Google Benchmark:
