@@ -82,6 +82,12 @@ gpu_shared::SolverParams makeSolverParams(const ReflectorModel& reflector, const
   validateSolverOptions(options);
   if (!std::isfinite(view.eye.x) || !std::isfinite(view.eye.y) || !std::isfinite(view.eye.z))
     fail("camera", "eye position is not finite");
+  // Beyond this, differences and squared lengths overflow float: the solver
+  // would only answer invalid_input for every vertex.
+  const glm::vec3 eyeMagnitude = glm::abs(view.eye);
+  if (std::max(eyeMagnitude.x, std::max(eyeMagnitude.y, eyeMagnitude.z)) > SPEC_SOLVER_MAX_COORDINATE)
+    fail("camera", "eye position beyond " + std::to_string(SPEC_SOLVER_MAX_COORDINATE) +
+                       " from the origin, more than the solver's float range can take");
   if (!std::isfinite(view.pixelsPerRadian) || !(view.pixelsPerRadian > 0.0f))
     fail("camera", "pixels per radian must be positive");
   if (reflector.evaluation == ReflectorEvaluation::CubeMap && !reflector.cubeMap)

@@ -10,8 +10,6 @@ SPEC_SHARED_BEGIN
 
 // |V - P| below this fraction of r: V touches the reflector and is its own reflection.
 #define SPEC_SOLVER_TOUCHING 1.0e-6f
-// Beyond this coordinate magnitude squared lengths overflow float.
-#define SPEC_SOLVER_MAX_COORDINATE 1.0e18f
 // Concave mirror: an extremum whose Hessian eigenvalues differ in sign, or whose
 // smaller one is below this fraction of the larger, is a saddle or near a
 // caustic: several reflections or one that moves wildly (paper, section 4.4).

@@ -17,6 +17,10 @@ SPEC_SHARED_BEGIN
                                        // extremum (the middle zone of the paper's 4.4)
 #define SPEC_SOLVER_STATUS_COUNT 6u
 
+// Beyond this coordinate magnitude squared lengths overflow float: a vertex,
+// eye, O or shape centre past it is invalid_input (and the host refuses such an eye).
+#define SPEC_SOLVER_MAX_COORDINATE 1.0e18f
+
 // SolverParams::kinds.x: the algorithm.
 #define SPEC_SOLVER_ROBUST 0u  // damped Newton in the tangent plane, line search
 #define SPEC_SOLVER_RH06 1u    // the paper's triangle secant method (section 3.3.3)

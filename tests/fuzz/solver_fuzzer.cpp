@@ -28,12 +28,17 @@ using spec::fuzz::FuzzReflector;
 using spec::fuzz::SolverFuzzHeader;
 namespace reflection = spec::reflection;
 
-// The solver refuses vertices beyond this magnitude (SPEC_SOLVER_MAX_COORDINATE in shared/solver.h).
-constexpr float kMaxCoordinate = 1.0e18f;
+// The solver refuses points beyond this magnitude.
+constexpr float kMaxCoordinate = SPEC_SOLVER_MAX_COORDINATE;
 
 glm::vec3 vec3Of(const float v[3]) { return {v[0], v[1], v[2]}; }
 
 bool isFinite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+bool solvable(const glm::vec3& x) {
+  const glm::vec3 magnitude = glm::abs(x);
+  return isFinite(x) && std::max(magnitude.x, std::max(magnitude.y, magnitude.z)) <= kMaxCoordinate;
+}
 
 // Unit, orthogonal axes from any four floats (identity when they are not usable).
 glm::mat3 axesFrom(const float q[4]) {
@@ -94,13 +99,12 @@ void require(bool condition, const char* what, const glm::vec3& vertex, const sp
   std::abort();
 }
 
-void checkResult(const glm::vec3& vertex, const spec::gpu_shared::SolverResult& r) {
+// `solvableParams`: the eye, O and the shape centre are within range (when
+// one is not, every vertex is invalid_input).
+void checkResult(const glm::vec3& vertex, const spec::gpu_shared::SolverResult& r, bool solvableParams) {
   require(r.status < SPEC_SOLVER_STATUS_COUNT, "status out of range", vertex, r);
-  const glm::vec3 magnitude = glm::abs(vertex);
-  const bool validVertex =
-      isFinite(vertex) && std::max(magnitude.x, std::max(magnitude.y, magnitude.z)) <= kMaxCoordinate;
-  require(validVertex == (r.status != SPEC_SOLVER_INVALID_INPUT),
-          "invalid_input must be reported for exactly the non-finite or out-of-range vertices", vertex, r);
+  require((solvableParams && solvable(vertex)) == (r.status != SPEC_SOLVER_INVALID_INPUT),
+          "invalid_input must be reported for exactly the non-finite or out-of-range inputs", vertex, r);
   const bool placed = r.status == SPEC_SOLVER_CONVERGED || r.status == SPEC_SOLVER_MAX_ITERATIONS ||
                       r.status == SPEC_SOLVER_UNSTABLE;
   if (placed) {
@@ -139,6 +143,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;  // refused with a message, as a host would be
   }
   const auto results = reflection::solveOnCpu(params, positions, reflector.cubeMap.get());
-  for (size_t i = 0; i < vertexCount; ++i) checkResult(glm::vec3(positions[i]), results[i]);
+  const bool solvableParams =
+      solvable(glm::vec3(params.eye)) && solvable(glm::vec3(params.origin)) && solvable(glm::vec3(params.shape));
+  for (size_t i = 0; i < vertexCount; ++i) checkResult(glm::vec3(positions[i]), results[i], solvableParams);
   return 0;
 }

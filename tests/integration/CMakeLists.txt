@@ -10,3 +10,4 @@ specular_add_test(specular_integration_tests
 add_test(NAME specular_integration_example_rejects_bad_values
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:specular_integration_example>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_arguments.cmake)
+add_dependencies(specular_tests specular_integration_example)

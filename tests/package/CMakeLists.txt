@@ -25,3 +25,6 @@ add_test(NAME specular_library_only_configure
     -DCMAKE_DISABLE_FIND_PACKAGE_embree=ON -DCMAKE_DISABLE_FIND_PACKAGE_OpenEXR=ON
     -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON)
 set_tests_properties(specular_library_only_configure PROPERTIES TIMEOUT 120)
+
+# What ctest runs here but no specular_add_test binary links: the installed library.
+add_dependencies(specular_tests specular_reflections_shared)

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "engine/base/error.h"
 #include "reflection/solver/cpu_solver.h"
 #include "tests/reflection/solver/vertex_clouds.h"
 
@@ -128,6 +130,21 @@ TEST(SolverFarFromOrigin, HugeOrNonFiniteEyeIsInvalidInput) {
     const auto r = reflection::solveOnCpu(params, cloud)[0];
     EXPECT_EQ(r.status, SPEC_SOLVER_INVALID_INPUT) << "eye z " << eyeZ;
     EXPECT_TRUE(std::isfinite(r.pointLength.x) && std::isfinite(r.pointLength.w));
+  }
+}
+
+// A host asking for an eye the solver cannot take is told so before any
+// solve, rather than getting invalid_input for every vertex (the solver
+// fuzzer's far-eye finding: |E - O| overflowed to inf at 1.2e35).
+TEST(SolverFarFromOrigin, AnEyeBeyondTheSolversRangeIsRefusedByTheHost) {
+  const auto model = reflection::analyticReflector(reflection::Ellipsoid{}, glm::vec3(0.0f));
+  reflection::SolverView view = reflection::solverView(measurementCamera(), kImageSize, kImageSize);
+  view.eye = glm::vec3(-1.2e35f, 0.0f, 0.0f);
+  try {
+    reflection::makeSolverParams(model, view, {}, 1);
+    ADD_FAILURE() << "expected spec::Error for an eye at 1.2e35";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("camera: eye position beyond"), std::string::npos) << e.what();
   }
 }
 
