@@ -79,7 +79,10 @@ function(specular_install_module implementation)
     PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${implementation}>")
   target_link_options(specular_reflections_shared PRIVATE
     "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/specular_reflections.map"
-    "LINKER:--no-undefined")
+    "LINKER:--no-undefined"
+    # Only what the library's code calls becomes a run-time dependency: the
+    # scene library's glTF loader (and its tinygltf) is linked in but unused.
+    "LINKER:--as-needed")
   target_include_directories(specular_reflections_shared PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -24,7 +24,7 @@ specular_add_fuzzer(specular_fuzz_solver SOURCES solver_fuzzer.cpp LIBS specular
 set(cli ${PROJECT_SOURCE_DIR}/samples/specular)
 specular_add_fuzzer(specular_fuzz_cli
   SOURCES cli_fuzzer.cpp ${cli}/arguments.cpp ${cli}/scene_options.cpp ${cli}/solver_arguments.cpp
-          ${cli}/output_options.cpp
+          ${cli}/output_options.cpp ${cli}/output_paths.cpp
   LIBS specular_scene specular_image specular_solver)
 
 add_executable(specular_fuzz_corpus make_corpus.cpp)

@@ -2,6 +2,9 @@
 # a temporary prefix, tests/package/consumer (a small C host) configured
 # against it with find_package, built, and run on the test driver (lavapipe).
 # It reuses this build: only the install and the consumer's one file cost.
+# A sanitized library needs its runtime preloaded into the consumer; the list
+# travels with '|' for ';' through the script's command line.
+string(REPLACE ";" "|" sanitizer_env "${SPECULAR_SANITIZER_TEST_ENV}")
 add_test(NAME specular_package_consumer
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR}
@@ -10,6 +13,7 @@ add_test(NAME specular_package_consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DC_COMPILER=${CMAKE_C_COMPILER}
     -DICD=${SPECULAR_TEST_ICD}
+    "-DEXTRA_ENV=${sanitizer_env}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consume_installed_package.cmake)
 set_tests_properties(specular_package_consumer PROPERTIES TIMEOUT 300)
 

@@ -56,9 +56,9 @@ run("configure the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DI
     -G ${GENERATOR} -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_BUILD_TYPE=Release
     -DCMAKE_PREFIX_PATH=${prefix})
 run("build the consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
-set(environment)
+string(REPLACE "|" ";" environment "${EXTRA_ENV}")
 if(ICD)
-  set(environment VK_ICD_FILENAMES=${ICD})
+  list(APPEND environment VK_ICD_FILENAMES=${ICD})
 endif()
 run("run the consumer" ${CMAKE_COMMAND} -E env ${environment} ${WORK_DIR}/consumer/specular_consumer)
 if(NOT output MATCHES "consumer: ok")
