@@ -23,6 +23,7 @@ class HeaderReader {
   size_t left() const { return bytes_.size() - at_; }
 
   std::string name(const char* what) {
+    if (left() == 0) fail(path_, "header truncated");
     const char* start = bytes_.data() + at_;
     const void* end = std::memchr(start, '\0', std::min<size_t>(left(), 256));
     if (!end) fail(path_, std::string("header truncated or ") + what + " longer than 255 characters");

@@ -13,6 +13,15 @@ ReflectorModel analyticReflector(const Ellipsoid& ellipsoid, const glm::vec3& or
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(r[i]) || !(r[i] > 0.0f)) fail("reflector", "ellipsoid radii must be positive and finite");
   }
+  // The solver squares r(d) and |M d| (M = diag(1/radii) axes^T) in float:
+  // radii outside [1/max, max] of SPEC_SOLVER_MAX_COORDINATE, or more than
+  // 1e6 apart, overflow them (a 1 x 1.3e38 ellipsoid placed P at infinity).
+  const float largestRadius = glm::max(r.x, glm::max(r.y, r.z));
+  const float smallestRadius = glm::min(r.x, glm::min(r.y, r.z));
+  if (largestRadius > SPEC_SOLVER_MAX_COORDINATE || smallestRadius < 1.0f / SPEC_SOLVER_MAX_COORDINATE ||
+      largestRadius > 1.0e6f * smallestRadius)
+    fail("reflector", "ellipsoid radii " + std::to_string(smallestRadius) + " to " + std::to_string(largestRadius) +
+                          " are beyond the solver's float range (1e-18 to 1e18, at most 1e6 apart)");
   const glm::vec3 local = (glm::transpose(ellipsoid.axes) * (origin - ellipsoid.center)) / r;
   if (!(glm::dot(local, local) < 1.0f))
     fail("reflector", "centre O lies outside its ellipsoid, so the surface is not star-shaped around O");

@@ -147,6 +147,10 @@ TEST(Exr, HeadersThatDeclareMoreThanTheFileHoldsAreRefused) {
   std::ofstream(channels, std::ios::binary) << exrHeader(4, 4, 1000);
   expectErrorNaming(channels, "more than 64 channels", [&] { readExr(channels); });
 
+  const std::string headerOnly = folder.file("magic_and_version_only.exr");
+  std::ofstream(headerOnly, std::ios::binary) << kExrStart;
+  expectErrorNaming(headerOnly, "header truncated", [&] { readExr(headerOnly); });
+
   const std::string multiPart = folder.file("multi_part.exr");
   std::string bytes = exrHeader(4, 4, 3);
   bytes[5] = 0x10;  // version flags: multi-part

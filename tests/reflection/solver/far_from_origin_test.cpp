@@ -148,5 +148,20 @@ TEST(SolverFarFromOrigin, AnEyeBeyondTheSolversRangeIsRefusedByTheHost) {
   }
 }
 
+// Radii the solver's float arithmetic cannot square (the solver fuzzer's
+// finding: a 1 x 1.3e38 x 1.1e20 ellipsoid gave a converged P at infinity).
+TEST(SolverFarFromOrigin, EllipsoidRadiiBeyondTheSolversRangeAreRefused) {
+  for (const glm::vec3 radii : {glm::vec3(1.0f, 1.3e38f, 1.1e20f), glm::vec3(1e-30f), glm::vec3(1.0f, 1.0f, 1e7f)}) {
+    reflection::Ellipsoid shape;
+    shape.radii = radii;
+    try {
+      reflection::analyticReflector(shape, glm::vec3(0.0f));
+      ADD_FAILURE() << "expected spec::Error for radii " << radii.x << ", " << radii.y << ", " << radii.z;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("beyond the solver's float range"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace spec::testing
