@@ -1,6 +1,7 @@
 #include "reflection/solver/reflector_cube_map.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "engine/base/error.h"
@@ -78,6 +79,10 @@ glm::vec4 sampleCubeMap(const ReflectorCubeMap& cube, const glm::vec3& d) {
   const FaceCoordinate c = selectFace(d);
   const float u = c.s * float(cube.faceSize) - 0.5f;
   const float v = c.t * float(cube.faceSize) - 0.5f;
+  // A non-finite direction (an iteration that ran off) names no texel; the
+  // int conversion below would be undefined. NaN goes back, for the solver's
+  // own checks to classify, as a GPU's lookup would give no usable texel.
+  if (!std::isfinite(u) || !std::isfinite(v)) return glm::vec4(std::numeric_limits<float>::quiet_NaN());
   const float x0 = std::floor(u);
   const float y0 = std::floor(v);
   const float fx = u - x0;

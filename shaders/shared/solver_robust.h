@@ -147,6 +147,9 @@ SPEC_FN SolveState solveRobust(SolverParams p, vec3 vertex, vec3 start, float fe
 
     vec2 step2 = newtonStep(h, g, concave || descendGradient);
     vec3 step = step2.x * basis.t1 + step2.y * basis.t2;
+    // A sample that overflowed (a degenerate Hessian, a surface evaluated off
+    // its range) gives no direction to go: keep the best point, unconverged.
+    if (!isFinite3(step)) break;
     float stepLength = length(step);
     if (!(stepLength <= SPEC_ROBUST_MAX_STEP)) step *= SPEC_ROBUST_MAX_STEP / max(stepLength, 1.0e-30f);
 
@@ -166,9 +169,14 @@ SPEC_FN SolveState solveRobust(SolverParams p, vec3 vertex, vec3 start, float fe
     // under the tolerance is taken as it is and ends the solve: near the solution
     // the Newton step is the best estimate, and float noise can hide its decrease.
     float t = 1.0f;
-    float fullStepPx = 0.0f;
+    float fullStepPx = 3.0e38f;  // until the full step is sampled: proves nothing
     for (uint k = 0u; k <= SPEC_ROBUST_LINE_SEARCH_STEPS; ++k) {
-      PathSample trial = samplePath(p, vertex, normalize(s.direction + t * step) SPEC_REFLECTOR_ARG);
+      vec3 towards = s.direction + t * step;
+      if (!(dot(towards, towards) > 0.0f)) {  // a step straight through O: no direction
+        t *= 0.5f;
+        continue;
+      }
+      PathSample trial = samplePath(p, vertex, normalize(towards) SPEC_REFLECTOR_ARG);
       if (k == 0u) fullStepPx = pixelDistance(p, trial.point, s.point);
       bool subPixel = k == 0u && fullStepPx < stopPx && gradientSmall;
       if (subPixel || improves(trial, s, gradientMerit)) {

@@ -35,7 +35,9 @@ dictionary_of() {
 run_target() {
   local target=$1 inputs=("$corpus/$1")
   [ -d "$here/reproducers/$target" ] && inputs+=("$here/reproducers/$target")
-  local options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512
+  # A fixed seed (FUZZ_SEED, default 1) makes a CI run repeat the run made
+  # before landing, so CI fails on what was found then; FUZZ_SEED=0 draws one.
+  local options=(-seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512
                  -print_final_stats=1 -artifact_prefix="$artifacts/$target-")
   local dictionary
   dictionary=$(dictionary_of "$target")
