@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <utility>
 #include <vector>
 
 #include "engine/base/error.h"
@@ -61,6 +62,22 @@ std::vector<char> headerBytes(const std::string& path, uint64_t maxBytes) {
   return bytes;
 }
 
+// The value sizes of OpenEXR's fixed-size attribute types. OpenEXR reads such
+// a value by its type, not by the declared size, so a size that disagrees
+// would put its reading elsewhere than this walk (a 133-byte box2i once made
+// it read an opaque attribute of 1.6 GB further on).
+int32_t fixedValueSize(const std::string& type) {
+  static const std::pair<const char*, int32_t> sizes[] = {
+      {"box2i", 16}, {"box2f", 16}, {"compression", 1}, {"lineOrder", 1}, {"envmap", 1},
+      {"deepImageState", 1}, {"float", 4}, {"int", 4}, {"double", 8}, {"v2i", 8}, {"v2f", 8},
+      {"v2d", 16}, {"v3i", 12}, {"v3f", 12}, {"v3d", 24}, {"m33f", 36}, {"m33d", 72}, {"m44f", 64},
+      {"m44d", 128}, {"tiledesc", 9}, {"chromaticities", 32}, {"keycode", 28}, {"timecode", 8},
+      {"rational", 8}};
+  for (const auto& [name, size] : sizes)
+    if (type == name) return size;
+  return -1;  // sized by the declaration (string, chlist, preview, opaque types)
+}
+
 void checkDataWindow(const std::string& path, HeaderReader value, const ExrHeaderLimits& limits) {
   const int64_t minX = value.int32(), minY = value.int32(), maxX = value.int32(), maxY = value.int32();
   const int64_t width = maxX - minX + 1, height = maxY - minY + 1;
@@ -82,6 +99,8 @@ void checkChannels(const std::string& path, HeaderReader value, const ExrHeaderL
     if (++count > limits.maxChannels)
       fail(path, "more than " + std::to_string(limits.maxChannels) + " channels");
   }
+  // OpenEXR reads the list up to its terminator, whatever the declared size.
+  if (value.left() != 0) fail(path, "channel list ends before its declared size");
 }
 
 void checkTiles(const std::string& path, HeaderReader value, const ExrHeaderLimits& limits) {
@@ -108,6 +127,10 @@ void checkExrHeader(const std::string& path, const ExrHeaderLimits& limits) {
     if (size < 0 || size_t(size) > header.left())
       fail(path, "attribute '" + name + "' declares " + std::to_string(size) + " bytes, " +
                      std::to_string(header.left()) + " are left in the header");
+    const int32_t expected = fixedValueSize(type);
+    if (expected >= 0 && size != expected)
+      fail(path, "attribute '" + name + "' of type " + type + " declares " + std::to_string(size) +
+                     " bytes, not " + std::to_string(expected));
     HeaderReader value = header.value(size_t(size));
     if (name == "dataWindow" && type == "box2i") {
       checkDataWindow(path, value, limits);

@@ -99,12 +99,22 @@ void require(bool condition, const char* what, const glm::vec3& vertex, const sp
   std::abort();
 }
 
+float largestCoordinate(const glm::vec3& x) { return glm::max(glm::abs(x).x, glm::max(glm::abs(x).y, glm::abs(x).z)); }
+
 // `solvableParams`: the eye, O and the shape centre are within range (when
-// one is not, every vertex is invalid_input).
-void checkResult(const glm::vec3& vertex, const spec::gpu_shared::SolverResult& r, bool solvableParams) {
+// one is not, every vertex is invalid_input); `paramsMagnitude`: the largest
+// coordinate among them.
+void checkResult(const glm::vec3& vertex, const spec::gpu_shared::SolverResult& r, bool solvableParams,
+                 float paramsMagnitude) {
   require(r.status < SPEC_SOLVER_STATUS_COUNT, "status out of range", vertex, r);
-  require((solvableParams && solvable(vertex)) == (r.status != SPEC_SOLVER_INVALID_INPUT),
-          "invalid_input must be reported for exactly the non-finite or out-of-range inputs", vertex, r);
+  const bool solvableInput = solvableParams && solvable(vertex);
+  require(solvableInput || r.status == SPEC_SOLVER_INVALID_INPUT,
+          "invalid_input must be reported for every non-finite or out-of-range input", vertex, r);
+  // A path whose length overflows float is invalid_input too; that takes
+  // coordinates within a few orders of magnitude of the bound.
+  require(!solvableInput || r.status != SPEC_SOLVER_INVALID_INPUT ||
+              glm::max(largestCoordinate(vertex), paramsMagnitude) > 1.0e-3f * kMaxCoordinate,
+          "invalid_input for a vertex well within range", vertex, r);
   const bool placed = r.status == SPEC_SOLVER_CONVERGED || r.status == SPEC_SOLVER_MAX_ITERATIONS ||
                       r.status == SPEC_SOLVER_UNSTABLE;
   if (placed) {
@@ -145,6 +155,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto results = reflection::solveOnCpu(params, positions, reflector.cubeMap.get());
   const bool solvableParams =
       solvable(glm::vec3(params.eye)) && solvable(glm::vec3(params.origin)) && solvable(glm::vec3(params.shape));
-  for (size_t i = 0; i < vertexCount; ++i) checkResult(glm::vec3(positions[i]), results[i], solvableParams);
+  const float paramsMagnitude =
+      glm::max(largestCoordinate(glm::vec3(params.eye)),
+               glm::max(largestCoordinate(glm::vec3(params.origin)), largestCoordinate(glm::vec3(params.shape))));
+  for (size_t i = 0; i < vertexCount; ++i)
+    checkResult(glm::vec3(positions[i]), results[i], solvableParams, paramsMagnitude);
   return 0;
 }

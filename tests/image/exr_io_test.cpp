@@ -147,6 +147,15 @@ TEST(Exr, HeadersThatDeclareMoreThanTheFileHoldsAreRefused) {
   std::ofstream(channels, std::ios::binary) << exrHeader(4, 4, 1000);
   expectErrorNaming(channels, "more than 64 channels", [&] { readExr(channels); });
 
+  // OpenEXR reads a box2i as 16 bytes whatever its declared size: a larger
+  // one shifted its reading onto bytes it took for a 1.6 GB attribute.
+  const std::string misSized = folder.file("mis_sized_box.exr");
+  std::ofstream(misSized, std::ios::binary)
+      << kExrStart + exrAttribute("dataWindow", "box2i", littleEndian32({0, 0, 3, 3}) + std::string(117, '\0')) +
+             '\0';
+  expectErrorNaming(misSized, "attribute 'dataWindow' of type box2i declares 133 bytes, not 16",
+                    [&] { readExr(misSized); });
+
   const std::string headerOnly = folder.file("magic_and_version_only.exr");
   std::ofstream(headerOnly, std::ios::binary) << kExrStart;
   expectErrorNaming(headerOnly, "header truncated", [&] { readExr(headerOnly); });
