@@ -146,11 +146,8 @@ void storeMatrix(const glm::mat4& m, float out[16]) {
   std::memcpy(out, glm::value_ptr(m), 16 * sizeof(float));
 }
 
-RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
-                            const render::Renderer& renderer, const scene::Scene& scene,
-                            const RenderHostOptions& options) {
-  const render::GpuScene& gpuScene = *renderer.scene;
-  RenderHost host;
+SpecularContextDesc contextDescOnDevice(const gpu::Context& ctx, uint32_t framesInFlight, VkFormat colorFormat,
+                                        SpecularMaskSource maskSource) {
   SpecularContextDesc desc{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc)};
   desc.headerVersion = SPECULAR_HEADER_VERSION;
   desc.instance = ctx.instance;
@@ -159,9 +156,19 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
   desc.queueFamilyIndex = ctx.queueFamily;
   desc.getInstanceProcAddr = vkGetInstanceProcAddr;
   desc.getDeviceProcAddr = vkGetDeviceProcAddr;
-  desc.framesInFlight = options.framesInFlight;
-  desc.colorFormat = options.colorFormat;
-  desc.maskSource = options.maskSource;
+  desc.framesInFlight = framesInFlight;
+  desc.colorFormat = colorFormat;
+  desc.maskSource = maskSource;
+  return desc;
+}
+
+RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
+                            const render::Renderer& renderer, const scene::Scene& scene,
+                            const RenderHostOptions& options) {
+  const render::GpuScene& gpuScene = *renderer.scene;
+  RenderHost host;
+  SpecularContextDesc desc =
+      contextDescOnDevice(ctx, options.framesInFlight, options.colorFormat, options.maskSource);
   host.maskSource = options.maskSource;
   desc.solver = options.solver;
   desc.maxIterations = options.maxIterations;

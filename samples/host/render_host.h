@@ -58,6 +58,11 @@ struct RenderHost {
   SpecularFrameStats lastStats{SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats)};
 };
 
+// A context description on `ctx`'s device (instance, devices, queue family,
+// the loader's proc-address functions), the rest at its defaults.
+SpecularContextDesc contextDescOnDevice(const gpu::Context& ctx, uint32_t framesInFlight, VkFormat colorFormat,
+                                        SpecularMaskSource maskSource);
+
 // Throws spec::Error naming the call and the module's result for anything the
 // module refuses (its log line is in the message).
 RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,

@@ -87,18 +87,8 @@ reference::ReferenceResult referenceOf(const scene::Scene& scene, const scene::C
 }
 
 SpecularContextDesc testContextDesc(const gpu::Context& ctx, uint32_t framesInFlight) {
-  SpecularContextDesc d{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(SpecularContextDesc)};
-  d.headerVersion = SPECULAR_HEADER_VERSION;
-  d.instance = ctx.instance;
-  d.physicalDevice = ctx.physicalDevice;
-  d.device = ctx.device;
-  d.queueFamilyIndex = ctx.queueFamily;
-  d.getInstanceProcAddr = vkGetInstanceProcAddr;
-  d.getDeviceProcAddr = vkGetDeviceProcAddr;
-  d.framesInFlight = framesInFlight;
-  d.colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-  d.maskSource = SPECULAR_MASK_SOURCE_ID_IMAGE;
-  return d;
+  return host::contextDescOnDevice(ctx, framesInFlight, VK_FORMAT_R32G32B32A32_SFLOAT,
+                                   SPECULAR_MASK_SOURCE_ID_IMAGE);
 }
 
 }  // namespace spec::api_test
