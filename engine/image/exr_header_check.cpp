@@ -54,9 +54,12 @@ class HeaderReader {
 };
 
 std::vector<char> headerBytes(const std::string& path, uint64_t maxBytes) {
-  std::ifstream file(path, std::ios::binary);
+  std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file) fail(path, "cannot open");
-  std::vector<char> bytes(maxBytes);
+  const std::streamoff fileSize = file.tellg();
+  file.seekg(0);
+  // The header is never longer than the file: a small image needs no 16 MiB buffer.
+  std::vector<char> bytes(size_t(std::min<uint64_t>(maxBytes, uint64_t(std::max<std::streamoff>(fileSize, 0)))));
   file.read(bytes.data(), std::streamsize(bytes.size()));
   bytes.resize(size_t(file.gcount()));
   return bytes;
