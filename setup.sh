@@ -9,7 +9,10 @@
 #                     UndefinedBehaviorSanitizer (SPECULAR_SANITIZE) and run the
 #                     whole test suite there; any report fails its test
 #   ./setup.sh fuzz   build the libFuzzer targets with clang in build-fuzz/
-#                     (SPECULAR_FUZZ) and run each for FUZZ_SECONDS (default 60)
+#                     (SPECULAR_FUZZ) and replay their seed corpus, reproducers
+#                     of past findings included (what CI gates on)
+#   ./setup.sh fuzz-hunt  the same build, then mutate for FUZZ_SECONDS (default
+#                     300) per target: a hunt for new findings before landing
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -26,7 +29,7 @@ SANITIZER_PACKAGES=(clang libclang-rt-14-dev llvm)
 BUILD_DIR=${BUILD_DIR:-build}
 SANITIZE_DIR=${SANITIZE_DIR:-build-sanitize}
 FUZZ_DIR=${FUZZ_DIR:-build-fuzz}
-FUZZ_SECONDS=${FUZZ_SECONDS:-60}
+FUZZ_SECONDS=${FUZZ_SECONDS:-300}
 LAVAPIPE_ICD=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
 
 install_packages() {
@@ -100,10 +103,15 @@ case "${1:-}" in
   fuzz)
     install_packages "${PACKAGES[@]}" "${SANITIZER_PACKAGES[@]}"
     build_fuzzers
+    tests/fuzz/run_fuzzers.sh "$FUZZ_DIR" replay
+    ;;
+  fuzz-hunt)
+    install_packages "${PACKAGES[@]}" "${SANITIZER_PACKAGES[@]}"
+    build_fuzzers
     tests/fuzz/run_fuzzers.sh "$FUZZ_DIR" "$FUZZ_SECONDS"
     ;;
   *)
-    echo "usage: ./setup.sh run|test|build|sanitize|fuzz" >&2
+    echo "usage: ./setup.sh run|test|build|sanitize|fuzz|fuzz-hunt" >&2
     exit 2
     ;;
 esac

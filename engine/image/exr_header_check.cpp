@@ -106,6 +106,27 @@ void checkChannels(const std::string& path, HeaderReader value, const ExrHeaderL
   if (value.left() != 0) fail(path, "channel list ends before its declared size");
 }
 
+// A preview image: width and height, then 4 bytes a pixel. OpenEXR allocates
+// and reads width x height pixels whatever the declared size.
+void checkPreview(const std::string& path, const std::string& name, HeaderReader value) {
+  const uint64_t width = uint32_t(value.int32()), height = uint32_t(value.int32());
+  if (width * height * 4 != value.left())
+    fail(path, "preview '" + name + "' of " + std::to_string(width) + "x" + std::to_string(height) +
+                   " pixels does not fill its declared size");
+}
+
+// Strings, each after its int32 length: OpenEXR reads them while it has read
+// less than the declared size, so a length must not run past it.
+void checkStringVector(const std::string& path, const std::string& name, HeaderReader value) {
+  while (value.left() > 0) {
+    const int32_t length = value.int32();
+    if (length < 0 || size_t(length) > value.left())
+      fail(path, "string vector '" + name + "' holds a string of " + std::to_string(length) +
+                     " bytes past its declared size");
+    value.value(size_t(length));
+  }
+}
+
 void checkTiles(const std::string& path, HeaderReader value, const ExrHeaderLimits& limits) {
   const uint32_t xSize = uint32_t(value.int32()), ySize = uint32_t(value.int32());
   if (xSize == 0 || ySize == 0 || xSize > limits.maxSide || ySize > limits.maxSide)
@@ -135,11 +156,21 @@ void checkExrHeader(const std::string& path, const ExrHeaderLimits& limits) {
       fail(path, "attribute '" + name + "' of type " + type + " declares " + std::to_string(size) +
                      " bytes, not " + std::to_string(expected));
     HeaderReader value = header.value(size_t(size));
+    // OpenEXR reads the self-delimiting types by their content under any
+    // name, so each must fill its declared size exactly or the walk would
+    // part from OpenEXR's reading (a channel list named other than
+    // "channels" once led it onto a 1.8 GB opaque attribute).
     if (name == "dataWindow" && type == "box2i") {
       checkDataWindow(path, value, limits);
       hasDataWindow = true;
-    } else if (name == "channels" && type == "chlist") {
+    } else if (type == "chlist") {
       checkChannels(path, value, limits);
+    } else if (type == "preview") {
+      checkPreview(path, name, value);
+    } else if (type == "stringvector") {
+      checkStringVector(path, name, value);
+    } else if (type == "floatvector" && size % 4 != 0) {
+      fail(path, "float vector '" + name + "' declares " + std::to_string(size) + " bytes, not a multiple of 4");
     } else if (name == "tiles" && type == "tiledesc" && (version & kSingleTileFlag)) {
       checkTiles(path, value, limits);
     }

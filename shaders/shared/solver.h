@@ -99,9 +99,16 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex SPEC_REFLECTO
     // the answer lies on it, Ofek): its middle when V and E are far (the exact
     // answer in the limit), moving to A as V comes down to the surface (and to B
     // for E), as a plane mirror would divide AB in the ratio of the heights.
+    // The weights eyeHeight / eyeDistance and height / vertexDistance, both
+    // multiplied by the two distances and scaled to at most 1: as plain ratios
+    // they overflow for an eye or vertex almost at O.
     float eyeHeight = abs(eyeDistance - eyeRadius);
-    vec3 start = safeNormalize((eyeHeight / max(eyeDistance, 1.0e-30f)) * towardsVertex +
-                               (height / max(vertexDistance, 1.0e-30f)) * towardsEye);
+    float towardsVertexWeight = eyeHeight * vertexDistance;
+    float towardsEyeWeight = height * eyeDistance;
+    float largestWeight = max(towardsVertexWeight, towardsEyeWeight);
+    vec3 start = largestWeight > 0.0f ? safeNormalize((towardsVertexWeight / largestWeight) * towardsVertex +
+                                                      (towardsEyeWeight / largestWeight) * towardsEye)
+                                      : vec3(0.0f);
     if (dot(start, start) == 0.0f) start = tangentBasis(towardsEye).t1;  // V behind O
     if (p.kinds.z == SPEC_MIRROR_OUTSIDE) start = withinHorizon(start, towardsEye, eyeRadius / eyeDistance);
     // Finite differences must resolve the sharpest feature: the kink of |PV|

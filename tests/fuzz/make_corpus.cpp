@@ -328,6 +328,29 @@ void writeReproducers(const fs::path& out) {
                 exrAttribute("screenWindowWidth", "float", littleEndian(1.0f)) + '\0' +
                 littleEndian(int64_t(0)));
 
+  // A channel list under another name, its declared size longer than the
+  // list: OpenEXR reads it to its terminator and takes the rest for the next
+  // attribute, here one declaring 1.8 GB.
+  const std::string channel = std::string("B\0", 2) + littleEndian(int32_t(0), int32_t(0), int32_t(1), int32_t(1));
+  const std::string window = littleEndian(int32_t(0), int32_t(0), int32_t(1), int32_t(1));
+  writeText(out / "exr" / "repro_short_channel_list.exr",
+            exrStart +
+                exrAttribute("compresls", "chlist",
+                             channel + '\0' + "x" + '\0' + "opaque" + '\0' + littleEndian(int32_t(0x6f6343c0))) +
+                exrAttribute("dataWindow", "box2i", window) + '\0' + std::string(64, '\0'));
+
+  // An eye almost at O inside a large concave sphere: the start's weight
+  // (eye height over eye distance, 1e8 / 1e-30) overflowed to infinity.
+  fuzz::SolverFuzzHeader eyeAtOrigin = sphereHeader();
+  eyeAtOrigin.side = 1;
+  eyeAtOrigin.center[0] = eyeAtOrigin.center[1] = 0.0f;
+  eyeAtOrigin.center[2] = 1.34e8f;
+  eyeAtOrigin.radii[0] = eyeAtOrigin.radii[1] = eyeAtOrigin.radii[2] = 2.15e8f;
+  eyeAtOrigin.origin[0] = eyeAtOrigin.origin[1] = eyeAtOrigin.origin[2] = 0.0f;
+  eyeAtOrigin.eye[0] = eyeAtOrigin.eye[1] = 0.0f;
+  eyeAtOrigin.eye[2] = -1.5e-28f;
+  writeSolverSeed(out / "solver" / "repro_eye_at_origin_concave", eyeAtOrigin, {{-23.8f, -861.8f, 0.16f}});
+
   // A finite eye so far away (1.2e35) that |E - O| overflows to infinity: the
   // direction towards it becomes 0, and the cube-map lookup converts NaN to int.
   fuzz::SolverFuzzHeader farEye = sphereHeader();

@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of a SPECULAR_FUZZ=ON build for a bounded time.
-#   tests/fuzz/run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET (default 60)] [TARGET...]
+# Runs every libFuzzer target of a SPECULAR_FUZZ=ON build.
+#   tests/fuzz/run_fuzzers.sh BUILD_DIR replay [TARGET...]
+#   tests/fuzz/run_fuzzers.sh BUILD_DIR SECONDS_PER_TARGET [TARGET...]
 # Each target starts from a fresh seed corpus (specular_fuzz_corpus, written to
-# BUILD_DIR/fuzz-corpus/) plus the reproducers kept in tests/fuzz/reproducers/,
-# so a fixed crash stays fixed. Fails on a crash, a leak, a hang (an input
-# running over 10 s), a single allocation over 512 MB or a process over 2 GB;
-# the input that did it is saved under BUILD_DIR/fuzz-artifacts/. Targets run
-# as many at a time as there are cores.
-set -euo pipefail
+# BUILD_DIR/fuzz-corpus/, reproducers of past findings included), so a fixed
+# crash stays fixed. Fails on a crash, a leak, a hang (an input running over
+# 10 s), a single allocation over 512 MB or a process over 2 GB; the input that
+# did it is saved under BUILD_DIR/fuzz-artifacts/. Targets run as many at a
+# time as there are cores.
+#
+# `replay` executes the seed corpus only: the same inputs on every machine,
+# which is what CI gates on. SECONDS mutates from the seeds for that long (a
+# new seed each run unless FUZZ_SEED is set): a hunt for new findings, run
+# before landing. A hunt is not reproducible across machines even with a fixed
+# seed (libFuzzer's comparison tracing feeds pointer values, which differ with
+# address layout and build path, into its dictionary), so it is no CI gate; a
+# finding becomes a reproducer in make_corpus.cpp and so part of `replay`.
 here=$(cd "$(dirname "$0")" && pwd)
-build=${1:?usage: run_fuzzers.sh BUILD_DIR [SECONDS] [TARGET...]}
-seconds=${2:-60}
+usage="usage: run_fuzzers.sh BUILD_DIR replay|SECONDS [TARGET...]"
+build=${1:?$usage}
+mode=${2:?$usage}
+[[ $mode == replay || $mode =~ ^[1-9][0-9]*$ ]] || { echo "$usage" >&2; exit 2; }
 shift $(($# < 2 ? $# : 2))
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(gltf glb exr cli solver)
@@ -34,11 +44,14 @@ dictionary_of() {
 
 run_target() {
   local target=$1 inputs=("$corpus/$1")
-  [ -d "$here/reproducers/$target" ] && inputs+=("$here/reproducers/$target")
-  # A fixed seed (FUZZ_SEED, default 1) makes a CI run repeat the run made
-  # before landing, so CI fails on what was found then; FUZZ_SEED=0 draws one.
-  local options=(-seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512
-                 -print_final_stats=1 -artifact_prefix="$artifacts/$target-")
+  local options=(-reload=0)
+  if [ "$mode" = replay ]; then
+    options+=(-runs=0)
+  else
+    options+=(-seed="${FUZZ_SEED:-0}" -max_total_time="$mode")
+  fi
+  options+=(
+    -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=512 -print_final_stats=1 -artifact_prefix="$artifacts/$target-")
   local dictionary
   dictionary=$(dictionary_of "$target")
   [ -f "$dictionary" ] && options+=(-dict="$dictionary")

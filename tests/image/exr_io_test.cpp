@@ -156,6 +156,28 @@ TEST(Exr, HeadersThatDeclareMoreThanTheFileHoldsAreRefused) {
   expectErrorNaming(misSized, "attribute 'dataWindow' of type box2i declares 133 bytes, not 16",
                     [&] { readExr(misSized); });
 
+  // OpenEXR reads a channel list, a preview and a string vector by their
+  // content under any name: each must fill its declared size. A channel list
+  // named "compresls", cut short, once led OpenEXR onto a 1.8 GB allocation.
+  const std::string channel = std::string("B") + '\0' + littleEndian32({2, 0, 1, 1});
+  const std::string shortList = folder.file("short_channel_list.exr");
+  std::ofstream(shortList, std::ios::binary)
+      << kExrStart + exrAttribute("compresls", "chlist", channel + '\0' + std::string(8, '\0')) + '\0';
+  expectErrorNaming(shortList, "channel list ends before its declared size", [&] { readExr(shortList); });
+  const std::string preview = folder.file("preview.exr");
+  std::ofstream(preview, std::ios::binary)
+      << kExrStart + exrAttribute("preview", "preview", littleEndian32({30000, 30000})) + '\0';
+  expectErrorNaming(preview, "preview 'preview' of 30000x30000 pixels does not fill its declared size",
+                    [&] { readExr(preview); });
+  const std::string strings = folder.file("strings.exr");
+  std::ofstream(strings, std::ios::binary)
+      << kExrStart + exrAttribute("multiView", "stringvector", littleEndian32({1 << 30}) + "left") + '\0';
+  expectErrorNaming(strings, "string vector 'multiView' holds a string of 1073741824 bytes",
+                    [&] { readExr(strings); });
+  const std::string floats = folder.file("floats.exr");
+  std::ofstream(floats, std::ios::binary) << kExrStart + exrAttribute("weights", "floatvector", "abcdef") + '\0';
+  expectErrorNaming(floats, "float vector 'weights' declares 6 bytes", [&] { readExr(floats); });
+
   const std::string headerOnly = folder.file("magic_and_version_only.exr");
   std::ofstream(headerOnly, std::ios::binary) << kExrStart;
   expectErrorNaming(headerOnly, "header truncated", [&] { readExr(headerOnly); });
