@@ -123,7 +123,7 @@ Context createContext(const ContextOptions& options) {
   Context ctx;
   try {
     createInstance(options, ctx);
-    const DeviceChoice choice = selectPhysicalDevice(ctx.instance, options.deviceIndex);
+    const DeviceChoice choice = selectPhysicalDevice(ctx.instance, options.deviceIndex, options.deviceIndexName);
     ctx.physicalDevice = choice.physicalDevice;
     ctx.deviceIndex = choice.index;
     ctx.queueFamily = choice.queueFamily;

@@ -8,6 +8,7 @@
 // one thread at a time.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -23,6 +24,8 @@ struct ContextOptions {
   // Also the layer's synchronization checks (implies validation).
   bool synchronizationValidation = false;
   int deviceIndex = -1;  // -1: env SPECULAR_DEVICE if set, else the first suitable device
+  // What errors about deviceIndex call it: a tool names its own option.
+  std::string deviceIndexName = "ContextOptions::deviceIndex";
 };
 
 struct Context {

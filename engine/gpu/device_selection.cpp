@@ -109,13 +109,13 @@ std::string unsuitableReason(VkPhysicalDevice device, uint32_t* queueFamily) {
   return "no graphics+compute queue family";
 }
 
-DeviceChoice selectPhysicalDevice(VkInstance instance, int requestedIndex) {
+DeviceChoice selectPhysicalDevice(VkInstance instance, int requestedIndex, const std::string& requestedName) {
   uint32_t count = 0;
   VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
   VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
 
-  std::string source = "ContextOptions::deviceIndex";
+  std::string source = requestedName;
   int index = requestedIndex;
   if (index < 0) {
     index = deviceIndexFromEnvironment();

@@ -33,9 +33,10 @@ std::string unsuitableReason(VkPhysicalDevice device, uint32_t* queueFamily);
 std::string missingFormatFeature(VkPhysicalDevice device);
 
 // The device at `requestedIndex` (>= 0), else at env SPECULAR_DEVICE when set,
-// else the first suitable one. Throws spec::Error naming the index source for
-// a bad or unsuitable index, and listing the devices when none is suitable.
-DeviceChoice selectPhysicalDevice(VkInstance instance, int requestedIndex);
+// else the first suitable one. Throws spec::Error naming the index source
+// (`requestedName` for requestedIndex) for a bad or unsuitable index, and
+// listing the devices when none is suitable.
+DeviceChoice selectPhysicalDevice(VkInstance instance, int requestedIndex, const std::string& requestedName);
 
 // The features the project enables: every required one, plus
 // samplerAnisotropy when present. Filled in place because of the pNext chain.

@@ -14,6 +14,7 @@ gpu::ContextOptions contextOptions(const Arguments& args) {
   options.validation = args.has("--validate");
   options.synchronizationValidation = options.validation;
   if (auto device = args.integer("--device", 0, 64)) options.deviceIndex = int(*device);
+  options.deviceIndexName = "--device";
   return options;
 }
 

@@ -154,6 +154,17 @@ TEST(SpecularCli, ErrorsFoundAfterLoadingNameTheSceneFile) {
   EXPECT_TRUE(folderIsEmpty(folder));
 }
 
+// An index past the devices there are is found only once Vulkan is up: the
+// error still names the option the user typed, not an internal field.
+TEST(SpecularCli, ADeviceIndexPastTheDevicesNamesTheOption) {
+  const std::string folder = freshTestFolder("device-index");
+  const CliRun run = runCli({"render", "--device", "64", "--size", "16x16", "--out", folder + "/x.png"});
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find("--device: device index 64 is out of range"), std::string::npos) << run.err;
+  EXPECT_TRUE(folderIsEmpty(folder));
+}
+
 // A FIFO (or a device such as /dev/zero) as the scene would be read until it
 // ends, that is forever: it is refused at once.
 TEST(SpecularCli, ASceneThatIsNotARegularFileIsRefusedAtOnce) {
