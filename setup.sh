@@ -16,7 +16,7 @@ cd "$(dirname "$0")"
 # Every dependency is a Debian package (see third_party_notes/).
 PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
+  libvulkan-dev libvulkan-volk-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev libopenexr-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev libstb-dev nlohmann-json3-dev
 )

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <span>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

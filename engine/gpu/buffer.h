@@ -2,7 +2,7 @@
 // Buffers by memory purpose, and the two CPU<->GPU transfers every layer needs.
 // Ownership is explicit: every createX has a destroyX (niagara's style); a
 // forgotten destroy is reported by the validation layer at device destruction.
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/memory.h"
 

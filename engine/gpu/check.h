@@ -5,7 +5,7 @@
 // at the call site instead.
 #include <string>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

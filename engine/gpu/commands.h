@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <functional>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

@@ -22,6 +22,7 @@ bool layerHasExtension(const char* layer, const char* extension) {
 }
 
 void createInstance(const ContextOptions& options, Context& ctx) {
+  loadVulkanLoader();
   uint32_t loaderVersion = 0;
   VK_CHECK(vkEnumerateInstanceVersion(&loaderVersion));
   if (loaderVersion < VK_API_VERSION_1_3)
@@ -74,6 +75,7 @@ void createInstance(const ContextOptions& options, Context& ctx) {
   info.enabledExtensionCount = uint32_t(extensions.size());
   info.ppEnabledExtensionNames = extensions.data();
   VK_CHECK(vkCreateInstance(&info, nullptr, &ctx.instance));
+  loadInstanceFunctions(ctx.instance);
 
   if (validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(

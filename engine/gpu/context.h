@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/validation.h"
 

@@ -5,7 +5,7 @@
 // maxMemoryAllocationCount); one with a pool (memory_pool.h, what the host API
 // uses on a host's device) sub-allocates every buffer and image from a few
 // large blocks.
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/memory_pool.h"
 

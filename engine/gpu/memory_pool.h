@@ -15,7 +15,7 @@
 #include <map>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

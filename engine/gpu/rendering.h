@@ -1,6 +1,6 @@
 #pragma once
 // Dynamic-rendering attachments: the one place that fills VkRenderingAttachmentInfo.
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Samplers from a small description with the defaults this project uses most.
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

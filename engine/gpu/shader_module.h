@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "engine/gpu/check.h"
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
 namespace {
@@ -41,6 +42,7 @@ VkDebugUtilsMessengerCreateInfoEXT validationMessengerInfo(ValidationLog* log) {
 }
 
 bool validationLayerAvailable() {
+  loadVulkanLoader();  // callable before any context exists
   uint32_t count = 0;
   VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
   std::vector<VkLayerProperties> layers(count);

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/render/frame_targets.h"
 #include "engine/render/gpu_scene.h"

@@ -15,7 +15,7 @@
 #include <cstdint>
 #include <functional>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/image.h"

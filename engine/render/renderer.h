@@ -15,7 +15,7 @@
 #include <span>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/timestamps.h"
 #include "engine/image/image.h"

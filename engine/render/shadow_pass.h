@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/image.h"

@@ -291,8 +291,8 @@ typedef struct SpecularContextDesc {
   VkDevice device; /* created with the features specularQueryRequirements lists */
   uint32_t queueFamilyIndex; /* of the queue the host submits the recorded work on;
                                 needs graphics and compute */
-  PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required */
-  PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required */
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required: every function is loaded through it */
+  PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required (see "Function loading") */
   /* Optional: passed to every vkCreate* / vkDestroy* / vkAllocateMemory /
    * vkFreeMemory the module makes on `device`; must outlive the context.
    * specularDestroyContext frees everything allocated through them. */
@@ -329,19 +329,31 @@ typedef struct SpecularContextDesc {
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan
- * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
- * requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT otherwise), and
- * creates its pipelines. Records and submits nothing.
+ * function it calls through getInstanceProcAddr (see "Function loading"),
+ * checks the requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT
+ * otherwise), and creates its pipelines. Records and submits nothing.
  * Device memory: a few blocks of memoryBlockSize per memory type, with
  * allocationCallbacks, within deviceMemoryBudget (see SpecularContextDesc);
  * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY when the budget (or the device) cannot
  * hold the context's own stand-in images.
- * Limits of this version, stated so a host can rely on them (the ABI stays
- * when they go): physical-device queries go through getInstanceProcAddr, but
- * device-level calls use the Vulkan loader's exported entry points (libvulkan,
- * which dispatch on the VkDevice, so any device made through the loader
- * works; a host that bypasses the loader is not supported yet); the solver's
- * own compute pipelines do not use pipelineCache (the others do). */
+ *
+ * Function loading: the library links no Vulkan library and calls no
+ * exported vk* symbol. Every function, device-level ones included, is loaded
+ * through getInstanceProcAddr(instance, name); the entry points it returns
+ * for device-level commands dispatch on their VkDevice / VkCommandBuffer /
+ * VkQueue (Vulkan requires this of vkGetInstanceProcAddr), so one set works
+ * for every device. getDeviceProcAddr must be set but is not called by this
+ * version. The loaded functions are one process-wide set per copy of the
+ * library, replaced by each specularCreateContext, hence two rules for a
+ * process with several contexts (several devices or instances): all must be
+ * given getInstanceProcAddr functions whose entry points serve all of them
+ * (the Vulkan loader's do, with or without layers; one driver's own
+ * getInstanceProcAddr for one instance and another's for a second is not
+ * supported), and specularCreateContext must not run while another thread is
+ * inside a call of this library. A function the host's getInstanceProcAddr
+ * does not give fails with SPECULAR_ERROR_INVALID_ARGUMENT naming it.
+ * Limit of this version (the ABI stays when it goes): the solver's own
+ * compute pipelines do not use pipelineCache (the others do). */
 SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
 
 /* Destroys the context and everything still alive that was created from it.

@@ -16,5 +16,5 @@ add_library(specular_reflections
 )
 target_include_directories(specular_reflections PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(specular_reflections
-  PUBLIC Vulkan::Vulkan
+  PUBLIC Vulkan::Headers
   PRIVATE specular_solver_core specular_gpu specular_scene specular_shaders glm::glm)

@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "engine/gpu/image.h"
 #include "engine/gpu/memory_pool.h"
@@ -72,6 +73,32 @@ SolverOptions solverOptions(const SpecularContextDesc& desc) {
   return options;
 }
 
+// Every Vulkan function the module calls, loaded through the host's
+// getInstanceProcAddr for its instance (engine/gpu/vulkan_api.h: one
+// process-wide set, device-level entry points that dispatch on their handle,
+// so getDeviceProcAddr is not needed). A function the module calls that the
+// host's loader does not give is a bad desc, not a crash later.
+void loadHostFunctions(const SpecularContextDesc& desc) {
+  volkInitializeCustom(desc.getInstanceProcAddr);
+  volkLoadInstance(desc.instance);
+  const std::pair<const char*, bool> needed[] = {
+      {"vkGetPhysicalDeviceProperties", vkGetPhysicalDeviceProperties != nullptr},
+      {"vkGetPhysicalDeviceMemoryProperties", vkGetPhysicalDeviceMemoryProperties != nullptr},
+      {"vkGetPhysicalDeviceQueueFamilyProperties",
+       vkGetPhysicalDeviceQueueFamilyProperties != nullptr},
+      {"vkCreateBuffer", vkCreateBuffer != nullptr},
+      {"vkAllocateMemory", vkAllocateMemory != nullptr},
+      {"vkCreateComputePipelines", vkCreateComputePipelines != nullptr},
+      {"vkCmdDispatch", vkCmdDispatch != nullptr},
+      {"vkCmdPipelineBarrier2", vkCmdPipelineBarrier2 != nullptr},
+      {"vkCmdBeginRendering", vkCmdBeginRendering != nullptr},
+  };
+  for (const auto& [name, loaded] : needed)
+    if (!loaded)
+      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
+              std::string("desc.getInstanceProcAddr gives no ") + name + " for desc.instance");
+}
+
 // The host's handles as the engine/gpu helpers take them (nothing owned).
 gpu::Context hostContext(const SpecularContextDesc& desc) {
   gpu::Context ctx;
@@ -80,20 +107,12 @@ gpu::Context hostContext(const SpecularContextDesc& desc) {
   ctx.physicalDevice = desc.physicalDevice;
   ctx.device = desc.device;
   ctx.queueFamily = desc.queueFamilyIndex;
-  auto properties = reinterpret_cast<PFN_vkGetPhysicalDeviceProperties>(
-      desc.getInstanceProcAddr(desc.instance, "vkGetPhysicalDeviceProperties"));
-  auto memory = reinterpret_cast<PFN_vkGetPhysicalDeviceMemoryProperties>(
-      desc.getInstanceProcAddr(desc.instance, "vkGetPhysicalDeviceMemoryProperties"));
-  auto families = reinterpret_cast<PFN_vkGetPhysicalDeviceQueueFamilyProperties>(
-      desc.getInstanceProcAddr(desc.instance, "vkGetPhysicalDeviceQueueFamilyProperties"));
-  if (!properties || !memory || !families)
-    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "getInstanceProcAddr gives no physical-device queries");
-  properties(desc.physicalDevice, &ctx.properties);
-  memory(desc.physicalDevice, &ctx.memoryProperties);
+  vkGetPhysicalDeviceProperties(desc.physicalDevice, &ctx.properties);
+  vkGetPhysicalDeviceMemoryProperties(desc.physicalDevice, &ctx.memoryProperties);
   uint32_t count = 0;
-  families(desc.physicalDevice, &count, nullptr);
+  vkGetPhysicalDeviceQueueFamilyProperties(desc.physicalDevice, &count, nullptr);
   std::vector<VkQueueFamilyProperties> list(count);
-  families(desc.physicalDevice, &count, list.data());
+  vkGetPhysicalDeviceQueueFamilyProperties(desc.physicalDevice, &count, list.data());
   if (desc.queueFamilyIndex >= count)
     apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.queueFamilyIndex " +
                                                  std::to_string(desc.queueFamilyIndex) +
@@ -186,6 +205,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
                                                                  : SPECULAR_ERROR_UNSUPPORTED_DEVICE,
               check.missing);
     c->depthStencilFormat = check.depthStencilFormat;
+    loadHostFunctions(c->desc);
     c->gpu = hostContext(c->desc);
     spec::gpu::MemoryPoolOptions memory;
     memory.blockSize = c->desc.memoryBlockSize;

@@ -2,7 +2,7 @@
 // The host-API passes' descriptor layouts and pipelines, created once per
 // context for the host's colour format and the module's depth-stencil format.
 // Internal to reflection/api.
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
 #include "reflection/solver/solver_pass.h"

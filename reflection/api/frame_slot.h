@@ -4,7 +4,7 @@
 // guarantees the slot's previous frame has finished). Internal to reflection/api.
 #include <cstdint>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
 

@@ -4,7 +4,7 @@
 // reflection/api; specularQueryRequirements is its public face.
 #include <string>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 namespace spec::reflection::api {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "reflection/solver/solver_pass.h"
 #include "shared/solver_types.h"

@@ -11,7 +11,7 @@
 // consumer (solveResultsBarrier does it for a vertex-shader or transfer read).
 #include <cstdint>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/image.h"
 #include "shared/solver_types.h"

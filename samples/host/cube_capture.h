@@ -18,7 +18,7 @@
 #include <cstdint>
 
 #include <glm/glm.hpp>
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/image.h"
 #include "engine/render/renderer.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/timestamps.h"

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/render/renderer.h"
 #include "engine/scene/scene.h"

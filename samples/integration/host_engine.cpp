@@ -106,7 +106,9 @@ void renderFrames(const HostVulkan& vk, const HostOptions& options, MessageLog& 
   OnExit destroyFrames([&] { destroyHostFrames(vk, frames); });
   HostReflections reflections;
   if (options.reflections)
-    reflections = createHostReflections(vk, geometry, options.framesInFlight, log);
+    reflections = createHostReflections(vk, geometry, options.framesInFlight, log,
+                                        options.moduleGetInstanceProcAddr,
+                                        options.moduleGetDeviceProcAddr);
   // The module's objects go first, once the GPU is done with every frame.
   OnExit destroyReflections([&] {
     vkDeviceWaitIdle(vk.device);

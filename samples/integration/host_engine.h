@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
 
 namespace spec::integration {
 
@@ -20,6 +21,10 @@ struct HostOptions {
   bool reflections = true;         // false: the host's own pass alone
   bool still = false;              // every frame draws frame 0's scene (timing baseline)
   bool validation = false;         // the validation layer + synchronization validation
+  // What the module loads its functions through (null: the loader's
+  // vkGetInstanceProcAddr / vkGetDeviceProcAddr), e.g. a test's wrappers.
+  PFN_vkGetInstanceProcAddr moduleGetInstanceProcAddr = nullptr;
+  PFN_vkGetDeviceProcAddr moduleGetDeviceProcAddr = nullptr;
 };
 
 struct KeptFrame {

@@ -79,15 +79,17 @@ DeviceFilter reflectionDeviceFilter(VkInstance instance) {
 }
 
 HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& geometry,
-                                      uint32_t framesInFlight, MessageLog& log) {
+                                      uint32_t framesInFlight, MessageLog& log,
+                                      PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                                      PFN_vkGetDeviceProcAddr getDeviceProcAddr) {
   SpecularContextDesc desc{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(desc)};
   desc.headerVersion = SPECULAR_HEADER_VERSION;
   desc.instance = vk.instance;
   desc.physicalDevice = vk.physicalDevice;
   desc.device = vk.device;
   desc.queueFamilyIndex = vk.queueFamily;
-  desc.getInstanceProcAddr = vkGetInstanceProcAddr;
-  desc.getDeviceProcAddr = vkGetDeviceProcAddr;
+  desc.getInstanceProcAddr = getInstanceProcAddr ? getInstanceProcAddr : vkGetInstanceProcAddr;
+  desc.getDeviceProcAddr = getDeviceProcAddr ? getDeviceProcAddr : vkGetDeviceProcAddr;
   desc.framesInFlight = framesInFlight;
   desc.colorFormat = kHostColorFormat;
   desc.maskSource = SPECULAR_MASK_SOURCE_DEPTH;  // every host has its depth buffer

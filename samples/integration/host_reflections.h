@@ -28,8 +28,12 @@ struct HostReflections {
 };
 
 // `log` gets the module's warnings and errors (it must outlive the context).
+// The module loads its functions through getInstanceProcAddr /
+// getDeviceProcAddr (null: the loader's).
 HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& geometry,
-                                      uint32_t framesInFlight, MessageLog& log);
+                                      uint32_t framesInFlight, MessageLog& log,
+                                      PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr,
+                                      PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr);
 // After the GPU finished every frame (destroyHostFrames waits for them).
 void destroyHostReflections(HostReflections& reflections);
 

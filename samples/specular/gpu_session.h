@@ -2,7 +2,7 @@
 // The Vulkan context and command pool a command runs on, from --validate and
 // --device, torn down in order. finish() reports validation messages as an error,
 // so `--validate` makes any message fail the command.
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/context.h"
 #include "samples/specular/arguments.h"

@@ -15,3 +15,14 @@ specular_add_test(specular_api_tests
        specular_test_support
 )
 target_include_directories(specular_api_tests PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Function loading through the host's vkGetInstanceProcAddr: the integration
+# host (libvulkan's prototypes, the shared library as installed) hands the
+# module counting wrappers. Its own binary: the engine's hosts above call
+# Vulkan through engine/gpu's function pointers, which must not meet
+# libvulkan's prototypes in one program.
+specular_add_test(specular_api_loader_tests
+  SOURCES api_loader_test.cpp
+  LIBS specular_integration_host
+)
+target_include_directories(specular_api_loader_tests PRIVATE ${PROJECT_SOURCE_DIR})

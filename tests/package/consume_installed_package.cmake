@@ -51,6 +51,18 @@ message("-- the library needs: ${needed}")
 if(needed MATCHES "embree|OpenEXR|Imath|Iex|gtest|benchmark|tinygltf")
   message(FATAL_ERROR "the installed library links a dependency a host should not need: ${needed}")
 endif()
+# Every Vulkan function comes through the host's vkGetInstanceProcAddr: no
+# libvulkan, and none of the loader's (volk's) symbols exported, only the C API.
+if(needed MATCHES "vulkan")
+  message(FATAL_ERROR "the installed library links the Vulkan loader: ${needed}")
+endif()
+run("nm" nm -D --defined-only ${library})
+string(REGEX MATCHALL "[0-9a-f]+ [A-Za-z] [^\n]+" exported "${output}")
+foreach(symbol IN LISTS exported)
+  if(NOT symbol MATCHES " specular[A-Za-z]+$")
+    message(FATAL_ERROR "the installed library exports ${symbol}, which is not the C API")
+  endif()
+endforeach()
 
 run("configure the consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${WORK_DIR}/consumer
     -G ${GENERATOR} -DCMAKE_C_COMPILER=${C_COMPILER} -DCMAKE_BUILD_TYPE=Release

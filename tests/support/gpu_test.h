@@ -11,7 +11,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/context.h"
 
