@@ -117,6 +117,18 @@ Image createDepthStencilImage(const Context& ctx, VkExtent2D extent, VkImageUsag
                      "createDepthStencilImage");
 }
 
+Image createDepthArrayImage(const Context& ctx, uint32_t size, uint32_t layers,
+                            VkImageUsageFlags usage, VkFormat format) {
+  if (!isDepthFormat(format) || hasStencil(format))
+    fail("createDepthArrayImage", "format " + std::to_string(int(format)) + " is not depth-only");
+  if (layers == 0) fail("createDepthArrayImage", "layer count is 0");
+  usage |= VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  return createImage(ctx,
+                     {{size, size}, format, usage, layers, 1, 0, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                      VK_IMAGE_ASPECT_DEPTH_BIT},
+                     "createDepthArrayImage");
+}
+
 Image createCubeImage(const Context& ctx, uint32_t faceSize, VkFormat format,
                       VkImageUsageFlags usage, uint32_t mips) {
   if (isDepthFormat(format)) fail("createCubeImage", "depth cube maps are not supported");

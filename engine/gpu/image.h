@@ -5,7 +5,7 @@
 // default view, created with ctx.allocationCallbacks; destroyImage frees all.
 #include <cstdint>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/gpu/memory.h"
 
@@ -37,6 +37,13 @@ Image createImage2D(const Context& ctx, VkExtent2D extent, VkFormat format, VkIm
 // TRANSFER_SRC usage are added.
 Image createDepthStencilImage(const Context& ctx, VkExtent2D extent, VkImageUsageFlags usage,
                               VkFormat format = VK_FORMAT_D32_SFLOAT_S8_UINT);
+
+// A depth-only 2D-array image of `layers` square layers (shadow maps): view
+// and depthView are the 2D-array view of every layer; per-layer attachments
+// are views made with createImageView. DEPTH_STENCIL_ATTACHMENT and
+// TRANSFER_SRC usage are added.
+Image createDepthArrayImage(const Context& ctx, uint32_t size, uint32_t layers,
+                            VkImageUsageFlags usage, VkFormat format = VK_FORMAT_D32_SFLOAT);
 
 // A cube map: 6 square layers in +X, -X, +Y, -Y, +Z, -Z order,
 // CUBE_COMPATIBLE, with a cube view. TRANSFER_SRC and TRANSFER_DST are added.

@@ -7,9 +7,8 @@ add_library(specular_render
   gpu_scene.cpp
   renderer.cpp
   scene_packing.cpp
-  shadow_frusta.cpp
   shadow_pass.cpp
 )
 target_link_libraries(specular_render
-  PUBLIC specular_base specular_gpu specular_scene specular_image specular_shader_shared
+  PUBLIC specular_base specular_gpu specular_lighting specular_scene specular_image specular_shader_shared
   PRIVATE specular_shaders)

@@ -21,38 +21,6 @@ namespace {
 
 constexpr VkFormat kShadowFormat = VK_FORMAT_D32_SFLOAT;
 
-// engine/gpu has no depth array images: a 2D-array D32_SFLOAT image whose
-// default view is the 2D-array view of all layers (depth aspect).
-gpu::Image createDepthArrayImage(const gpu::Context& ctx, uint32_t size, uint32_t layers) {
-  gpu::Image image;
-  image.format = kShadowFormat;
-  image.extent = {size, size};
-  image.layers = layers;
-  image.aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
-  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = kShadowFormat;
-  info.extent = {size, size, 1};
-  info.mipLevels = 1;
-  info.arrayLayers = layers;
-  info.samples = VK_SAMPLE_COUNT_1_BIT;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
-  info.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
-               VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &image.image));
-  ScopeGuard cleanup([&] { gpu::destroyImage(ctx.device, image); });
-  VkMemoryRequirements requirements;
-  vkGetImageMemoryRequirements(ctx.device, image.image, &requirements);
-  image.memory = gpu::allocateMemory(ctx, requirements, gpu::MemoryDomain::DeviceLocal);
-  VK_CHECK(vkBindImageMemory(ctx.device, image.image, image.memory, 0));
-  image.view = gpu::createImageView(ctx.device, image.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
-                                    kShadowFormat, VK_IMAGE_ASPECT_DEPTH_BIT, 0, layers);
-  cleanup.dismiss();
-  return image;
-}
-
 template <typename T>
 gpu::Buffer uploadStorage(const gpu::Context& ctx, VkCommandPool pool, const std::vector<T>& items) {
   const VkDeviceSize bytes = VkDeviceSize(items.size() * sizeof(T));
@@ -73,7 +41,8 @@ ShadowPass createShadowPass(const gpu::Context& ctx, VkCommandPool pool, const G
   ScopeGuard cleanup([&] { destroyShadowPass(ctx.device, pass); });
 
   const uint32_t layers = std::max<uint32_t>(1, uint32_t(pass.plan.layers.size()));
-  pass.depth = createDepthArrayImage(ctx, settings.resolution, layers);
+  pass.depth = gpu::createDepthArrayImage(ctx, settings.resolution, layers,
+                                          VK_IMAGE_USAGE_SAMPLED_BIT, kShadowFormat);
   for (uint32_t layer = 0; layer < layers; ++layer)
     pass.layerViews.push_back(gpu::createImageView(ctx.device, pass.depth.image,
                                                    VK_IMAGE_VIEW_TYPE_2D, kShadowFormat,

@@ -19,9 +19,15 @@
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/image.h"
 #include "engine/render/gpu_scene.h"
-#include "engine/render/shadow_frusta.h"
+#include "engine/lighting/shadow_frusta.h"
 
 namespace spec::render {
+
+// The frusta are engine/lighting's; the renderer's settings and plan are theirs.
+using lighting::boxMayReachLayer;
+using lighting::planShadows;
+using lighting::ShadowPlan;
+using lighting::ShadowSettings;
 
 struct ShadowPass {
   ShadowSettings settings;

@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 2, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 3, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -326,6 +326,29 @@ typedef struct SpecularContextDesc {
    * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
    * its size (see "Errors"). */
   VkDeviceSize deviceMemoryBudget;
+
+  /* Fields added in version 0.3 (zero for an older host: off). */
+
+  /* The module's own shadow pass, for a host that has no shadow maps: when
+   * not 0, every frame whose shadows.depthArrayView is null is lit with
+   * shadow maps the module draws in that frame (recorded before its
+   * reflection passes, into its own per-slot D32_SFLOAT array of
+   * ownShadowMapSize x ownShadowMapSize texels a layer, 16 to 8192), from
+   * every instance of the frame and every reflector that has none, all
+   * two-sided occluders. Layers per light, fitted to ownShadowBounds: a
+   * directional light one orthographic layer over the box; a spot light of
+   * outer cone up to 60 degrees one perspective layer over its cone; a point
+   * light or a wider spot six 90-degree cube faces. Filtering: 3x3-texel
+   * PCF (4 bilinear compare taps), the receiver moved one texel along its
+   * normal, depth bias 2 + 1.5 slope. A frame that gives shadow maps uses the
+   * host's, as before. 0: off (unshadowed without host maps). D32_SFLOAT
+   * then needs what SpecularRequirements::shadowMapFormat lists
+   * (SPECULAR_ERROR_UNSUPPORTED_FORMAT otherwise). */
+  uint32_t ownShadowMapSize;
+  /* With ownShadowMapSize: the world box, min x, y, z then max x, y, z, that
+   * holds every shadow caster and receiver of every frame (a level's
+   * bounds); finite, min <= max. Outside it nothing is shadowed. */
+  float ownShadowBounds[6];
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan
@@ -527,7 +550,8 @@ typedef struct SpecularLightShadow {
   float unused[2];
 } SpecularLightShadow;
 
-/* Shadow maps the host already drew. Layer l is sampled at
+/* Shadow maps the host already drew (or none: then the module's own, when
+ * SpecularContextDesc::ownShadowMapSize is set, or no shadows). Layer l is sampled at
  * layerMatrices[l] * worldPosition (a world -> Vulkan clip matrix; depth 0
  * near, stored depth compared LESS_OR_EQUAL with the receiver's: lit when the
  * receiver's depth <= the stored one), with a linear-filtered comparison

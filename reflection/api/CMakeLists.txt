@@ -12,9 +12,10 @@ add_library(specular_reflections
   frame_record.cpp
   frame_slot.cpp
   host_instance.cpp
+  own_shadows.cpp
   requirements.cpp
 )
 target_include_directories(specular_reflections PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(specular_reflections
   PUBLIC Vulkan::Headers
-  PRIVATE specular_solver_core specular_gpu specular_scene specular_shaders glm::glm)
+  PRIVATE specular_solver_core specular_gpu specular_lighting specular_scene specular_shaders glm::glm)

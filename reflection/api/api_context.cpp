@@ -17,6 +17,7 @@
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/api_state.h"
 #include "reflection/api/frame_slot.h"
+#include "reflection/api/own_shadows.h"
 #include "reflection/api/requirements.h"
 
 namespace spec::reflection::api {
@@ -166,6 +167,7 @@ void destroyContextObjects(SpecularContext_T& c) {
     if (shape->cube.image.image) destroyReflectorCubeMap(device, shape->cube);
   c.shapes.clear();
   c.meshes.clear();
+  destroyOwnShadowPass(device, c.gpu.allocationCallbacks, c.ownShadowPass);
   destroyPipelines(device, c.pipelines);
   if (c.solverPass.analyticSetLayout) destroySolverPass(device, c.solverPass);
   const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
@@ -197,9 +199,11 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     auto c = std::make_unique<SpecularContext_T>();
     c->desc = readDesc(desc);
     c->solver = solverOptions(c->desc);
+    checkOwnShadowOptions(c->desc);
     const RequirementCheck check =
         checkRequirements(c->desc.instance, c->desc.physicalDevice, c->desc.getInstanceProcAddr,
-                          c->desc.colorFormat, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED);
+                          c->desc.colorFormat, VK_FORMAT_UNDEFINED,
+                          c->desc.ownShadowMapSize ? kOwnShadowFormat : VK_FORMAT_UNDEFINED);
     if (!check.missing.empty())
       apiFail(check.missing.find(" lacks ") != std::string::npos ? SPECULAR_ERROR_UNSUPPORTED_FORMAT
                                                                  : SPECULAR_ERROR_UNSUPPORTED_DEVICE,
@@ -222,6 +226,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     c->pipelines = createPipelines(c->gpu.device, c->desc.pipelineCache, c->desc.colorFormat,
                                    c->depthStencilFormat, c->desc.maskSource,
                                    c->desc.allocationCallbacks);
+    c->ownShadowPass = createOwnShadowPass(*c);
     c->slots.resize(c->desc.framesInFlight);
     c->slotReleases.resize(c->desc.framesInFlight);
     *context = c.release();

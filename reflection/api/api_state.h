@@ -55,6 +55,13 @@ struct SlotReflector {
   gpu::Buffer compacted;  // uint32 per index of every instance
 };
 
+// The module's own shadow maps in one slot (SpecularContextDesc::
+// ownShadowMapSize): a D32 array, one layer per planned shadow layer.
+struct OwnShadowMaps {
+  gpu::Image depth;                    // view: the 2D-array view, for sampling
+  std::vector<VkImageView> layerViews;  // per-layer attachments
+};
+
 struct FrameSlot {
   VkExtent2D extent{0, 0};
   gpu::Image reflection;    // RGBA32F reflected radiance
@@ -66,6 +73,7 @@ struct FrameSlot {
   gpu::Buffer shadowMatrices;  // mat4[] (Upload)
   gpu::Buffer initialCommands;  // VkDrawIndexedIndirectCommand[] (Upload)
   std::vector<SlotReflector> reflectors;
+  OwnShadowMaps ownShadows;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   uint32_t poolReflectors = 0;  // the pool holds sets for this many reflectors,
   uint32_t poolMeshes = 0;      // meshes
@@ -97,6 +105,13 @@ struct Pipelines {
   const VkAllocationCallbacks* callbacks = nullptr;  // the host's, for every object above
 };
 
+// The depth-only pipeline of the module's own shadow pass (null when off).
+struct OwnShadowPass {
+  VkDescriptorSetLayout instancesSet = VK_NULL_HANDLE;  // the slot's HostInstance[]
+  VkPipelineLayout layout = VK_NULL_HANDLE;              // mesh set, instances set
+  VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
 }  // namespace spec::reflection::api
 
 struct SpecularContext_T {
@@ -108,6 +123,7 @@ struct SpecularContext_T {
   VkFormat depthStencilFormat = VK_FORMAT_UNDEFINED;
   spec::reflection::SolverPass solverPass;
   spec::reflection::api::Pipelines pipelines;
+  spec::reflection::api::OwnShadowPass ownShadowPass;
   VkSampler pointSampler = VK_NULL_HANDLE;
   VkSampler shadowSampler = VK_NULL_HANDLE;  // comparison, linear
   spec::gpu::Image white;          // 1x1 base colour stand-in

@@ -198,6 +198,13 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
   }
 
   plan.lightCount = f.lightCount;
+  plan.ownShadows = planOwnShadows(c, f);
+  if (plan.ownShadows) {
+    for (uint32_t i = 0; i < f.instanceCount; ++i)
+      plan.ownShadows->casters.push_back({f.instances[i].mesh, i});
+    for (const PlannedReflector& x : plan.reflectors)
+      if (x.host->instance == UINT32_MAX) plan.ownShadows->casters.push_back({x.host->mesh, x.drawEntry});
+  }
   const SpecularShadowMaps& s = f.shadows;
   if (s.depthArrayView) {
     if (s.layerCount == 0 || !s.layerMatrices) bad("frame.shadows: layerCount and layerMatrices must be set");
@@ -277,6 +284,11 @@ void writeUploads(const FramePlan& plan, FrameSlot& slot) {
   if (f.shadows.depthArrayView)
     std::memcpy(slot.shadowMatrices.mapped, f.shadows.layerMatrices,
                 size_t(f.shadows.layerCount) * 16 * sizeof(float));
+  if (plan.ownShadows) {
+    std::memcpy(shadows, plan.ownShadows->plan.lights.data(), f.lightCount * sizeof(shadows[0]));
+    std::memcpy(slot.shadowMatrices.mapped, plan.ownShadows->plan.layers.data(),
+                plan.ownShadows->plan.layers.size() * sizeof(glm::mat4));
+  }
   auto* commands = static_cast<VkDrawIndexedIndirectCommand*>(slot.initialCommands.mapped);
   for (uint32_t i = 0; i < f.instanceCount; ++i)
     commands[i] = {0, 1, plan.drawn[i].compactedFirst, 0, i};
@@ -295,7 +307,9 @@ void bindFrame(SpecularContext_T& c, FramePlan& plan) {
   needs.instances = f.instanceCount;
   needs.drawn = uint32_t(plan.drawn.size());
   needs.lights = f.lightCount;
-  needs.shadowLayers = f.shadows.depthArrayView ? f.shadows.layerCount : 0;
+  needs.shadowLayers = f.shadows.depthArrayView ? f.shadows.layerCount
+                      : plan.ownShadows        ? uint32_t(plan.ownShadows->plan.layers.size())
+                                               : 0;
   needs.meshSets = f.instanceCount + f.reflectorCount;
   needs.textureSets = distinctTextures(f);
   prepareFrameSlot(c, slot, needs);
@@ -306,8 +320,14 @@ void bindFrame(SpecularContext_T& c, FramePlan& plan) {
     plan.instanceMeshSets.push_back(cache.mesh(*f.instances[i].mesh));
     plan.instanceTextureSets.push_back(cache.texture(f.instances[i].material));
   }
+  if (plan.ownShadows) {
+    for (OwnShadowFrame::Caster& caster : plan.ownShadows->casters) caster.meshSet = cache.mesh(*caster.mesh);
+    bindOwnShadows(c, plan, slot);
+  }
   const VkDevice device = c.gpu.device;
-  const VkImageView shadowView = f.shadows.depthArrayView ? f.shadows.depthArrayView : c.noShadowsArrayView;
+  const VkImageView shadowView = f.shadows.depthArrayView ? f.shadows.depthArrayView
+                                 : plan.ownShadows        ? slot.ownShadows.depth.view
+                                                          : c.noShadowsArrayView;
   const VkImageLayout shadowLayout = f.shadows.depthArrayView ? f.shadows.layout : kReadOnly;
   for (uint32_t r = 0; r < plan.reflectors.size(); ++r) {
     PlannedReflector& x = plan.reflectors[r];

@@ -6,6 +6,7 @@
 // buffer untouched. Internal to reflection/api.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
+#include "reflection/api/own_shadows.h"
 #include "reflection/solver/solver_pass.h"
 #include "shared/host_api.h"
 #include "shared/solver_types.h"
@@ -52,6 +54,7 @@ struct FramePlan {
   std::vector<VkDescriptorSet> instanceTextureSets;  // per host instance
   std::vector<PlannedReflector> reflectors;
   uint32_t lightCount = 0;
+  std::optional<OwnShadowFrame> ownShadows;  // the module's own shadow maps this frame
 };
 
 // Throws ApiError (INVALID_ARGUMENT and the field) for a bad description.

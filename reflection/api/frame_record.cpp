@@ -63,6 +63,7 @@ class Recorder {
       timestamp(1, kCompute);
       compact();
       timestamp(2, kCompute);
+      if (plan_.ownShadows) recordOwnShadows(cmd_, c_, plan_, slot_);
       for (const PlannedReflector& x : plan_.reflectors) {
         if (!x.onScreen) continue;
         backFaces(x);

@@ -7,6 +7,7 @@
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
+#include "reflection/api/own_shadows.h"
 #include "shared/host_api.h"
 #include "shared/render_types.h"
 #include "shared/shading.h"
@@ -131,10 +132,11 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
     slot.poolReflectors = std::max(slot.poolReflectors, reflectors * 2);
     slot.poolMeshes = std::max(slot.poolMeshes, needs.meshSets * 2 + 4);
     slot.poolTextures = std::max(slot.poolTextures, needs.textureSets * 2 + 4);
-    const uint32_t sets = 3 * slot.poolReflectors + slot.poolMeshes + slot.poolTextures;
+    // + 1: the own shadow pass's instances set.
+    const uint32_t sets = 3 * slot.poolReflectors + slot.poolMeshes + slot.poolTextures + 1;
     const VkDescriptorPoolSize sizes[] = {
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-         (5 + 5 + 2) * slot.poolReflectors + 4 * slot.poolMeshes},
+         (5 + 5 + 2) * slot.poolReflectors + 4 * slot.poolMeshes + 1},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (4 + 1) * slot.poolReflectors + slot.poolTextures}};
     slot.pool = gpu::createDescriptorPool(device, sets, sizes, ctx.allocationCallbacks);
   } else {
@@ -150,6 +152,7 @@ void destroyFrameSlot(const gpu::Context& ctx, FrameSlot& slot) {
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
   for (SlotReflector& r : slot.reflectors) destroyReflector(device, r);
+  destroyOwnShadowMaps(ctx, slot.ownShadows);
   if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, ctx.allocationCallbacks);
   slot = FrameSlot{};
 }

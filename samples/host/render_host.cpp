@@ -173,6 +173,11 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
   desc.solver = options.solver;
   desc.maxIterations = options.maxIterations;
   desc.tolerancePixels = options.tolerancePixels;
+  if (options.shadows == RenderHostOptions::Shadows::ModulePass) {
+    desc.ownShadowMapSize = renderer.shadowPass.settings.resolution;
+    const glm::vec3 bounds[] = {gpuScene.boundsMin, gpuScene.boundsMax};
+    std::memcpy(desc.ownShadowBounds, bounds, sizeof(desc.ownShadowBounds));
+  }
   desc.log = captureLog;
   check(specularCreateContext(&desc, &host.context), "specularCreateContext");
   try {
@@ -213,6 +218,7 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
     host.lights.resize(gpuScene.lightData.size());
     std::memcpy(host.lights.data(), gpuScene.lightData.data(), host.lights.size() * sizeof(SpecularLight));
     const render::ShadowPlan& plan = renderer.shadowPass.plan;
+    if (options.shadows != RenderHostOptions::Shadows::HostMaps) return host;  // no maps handed in
     host.lightShadows.resize(plan.lights.size());
     std::memcpy(host.lightShadows.data(), plan.lights.data(),
                 host.lightShadows.size() * sizeof(SpecularLightShadow));

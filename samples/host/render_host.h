@@ -43,6 +43,11 @@ struct RenderHostOptions {
   // empty: every reflector the scene marks, an analytic one clipped to its
   // mesh's bounds. A setup's CPU cube map is not used, only its face size.
   std::vector<reflection::ReflectorSetup> reflectors;
+  // The reflected scene's shadows: the renderer's shadow maps handed in every
+  // frame, the module's own shadow pass (SpecularContextDesc::ownShadowMapSize
+  // at the renderer's map size, over the scene's bounds), or none.
+  enum class Shadows { HostMaps, ModulePass, None };
+  Shadows shadows = Shadows::HostMaps;
 };
 
 struct RenderHost {

@@ -11,12 +11,14 @@
 
 #include "engine/base/error.h"
 #include "engine/render/gpu_scene.h"
-#include "engine/render/shadow_frusta.h"
+#include "engine/lighting/shadow_frusta.h"
 #include "engine/scene/light_data.h"
 #include "tests/render/render_fixture.h"
 
 namespace spec::render::testing {
 namespace {
+
+using namespace spec::lighting;
 
 class RenderableBoundsTest : public RenderTest {};
 

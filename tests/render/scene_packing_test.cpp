@@ -7,7 +7,7 @@
 #include "engine/base/error.h"
 #include "engine/render/renderer.h"
 #include "engine/render/scene_packing.h"
-#include "engine/render/shadow_frusta.h"
+#include "engine/lighting/shadow_frusta.h"
 #include "engine/scene/light_data.h"
 #include "engine/scene/procedural.h"
 #include "tests/render/render_fixture.h"
@@ -15,6 +15,8 @@
 
 namespace spec::render::testing {
 namespace {
+
+using namespace spec::lighting;
 
 std::string errorOf(const scene::Scene& scene) {
   try {

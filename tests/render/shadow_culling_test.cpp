@@ -7,11 +7,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
-#include "engine/render/shadow_frusta.h"
+#include "engine/lighting/shadow_frusta.h"
 
 namespace {
 
-using spec::render::boxMayReachLayer;
+using spec::lighting::boxMayReachLayer;
 
 // Looks down -Z from the origin, near 0.1, far 10, 90 degrees.
 glm::mat4 perspectiveDownMinusZ() {
@@ -45,8 +45,8 @@ TEST(ShadowCulling, PointLightFacesTogetherKeepEveryBox) {
   light.positionType = glm::vec4(0.0f, 2.0f, 0.0f, float(SPEC_LIGHT_POINT));
   light.directionRange = glm::vec4(0.0f, -1.0f, 0.0f, 0.0f);
   light.colorIntensity = glm::vec4(1.0f);
-  const spec::render::ShadowPlan plan = spec::render::planShadows(
-      {light}, glm::vec3(-4.0f, 0.0f, -4.0f), glm::vec3(4.0f, 3.0f, 4.0f), spec::render::ShadowSettings{});
+  const spec::lighting::ShadowPlan plan = spec::lighting::planShadows(
+      {light}, glm::vec3(-4.0f, 0.0f, -4.0f), glm::vec3(4.0f, 3.0f, 4.0f), spec::lighting::ShadowSettings{});
   ASSERT_EQ(plan.layers.size(), 6u);
   for (float x = -3.5f; x <= 3.5f; x += 1.0f)
     for (float z = -3.5f; z <= 3.5f; z += 1.0f)

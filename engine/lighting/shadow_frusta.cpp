@@ -1,4 +1,4 @@
-#include "engine/render/shadow_frusta.h"
+#include "engine/lighting/shadow_frusta.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +11,7 @@
 
 #include "engine/base/error.h"
 
-namespace spec::render {
+namespace spec::lighting {
 
 namespace {
 
@@ -170,4 +170,4 @@ bool boxMayReachLayer(const glm::mat4& worldToClip, glm::vec3 lo, glm::vec3 hi) 
   return std::none_of(allOutside.begin(), allOutside.end(), [](bool outside) { return outside; });
 }
 
-}  // namespace spec::render
+}  // namespace spec::lighting

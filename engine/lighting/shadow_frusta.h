@@ -1,6 +1,7 @@
 #pragma once
 // Where each light's shadow map looks: one view-projection per layer of the
-// shadow-map array, fitted to the scene's world bounds. CPU only.
+// shadow-map array, fitted to the scene's world bounds. CPU only: engine/render's
+// shadow pass and the reflection module's own (reflection/api) plan with it.
 // - Directional: one orthographic layer whose box holds the whole scene.
 // - Spot with outer cone <= kWideSpotRadians: one perspective layer over the
 //   cone (widened by the PCF footprint).
@@ -18,7 +19,7 @@
 #include "shared/render_types.h"
 #include "shared/shading.h"
 
-namespace spec::render {
+namespace spec::lighting {
 
 inline constexpr float kWideSpotRadians = 1.0471976f;  // 60 degrees
 
@@ -63,4 +64,4 @@ ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::ve
 // box that touches a plane to within rounding is kept.
 bool boxMayReachLayer(const glm::mat4& worldToClip, glm::vec3 lo, glm::vec3 hi);
 
-}  // namespace spec::render
+}  // namespace spec::lighting
