@@ -375,8 +375,7 @@ typedef struct SpecularContextDesc {
  * supported), and specularCreateContext must not run while another thread is
  * inside a call of this library. A function the host's getInstanceProcAddr
  * does not give fails with SPECULAR_ERROR_INVALID_ARGUMENT naming it.
- * Limit of this version (the ABI stays when it goes): the solver's own
- * compute pipelines do not use pipelineCache (the others do). */
+ * Every pipeline the module creates goes through pipelineCache when set. */
 SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
 
 /* Destroys the context and everything still alive that was created from it.

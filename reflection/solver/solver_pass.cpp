@@ -21,18 +21,19 @@ namespace {
 constexpr uint32_t kLocalSize = 64;  // local_size_x of both solver shaders
 
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule module, uint32_t solver,
-                        uint32_t reflector, uint32_t side, const VkAllocationCallbacks* callbacks) {
+                        uint32_t reflector, uint32_t side, VkPipelineCache cache,
+                        const VkAllocationCallbacks* callbacks) {
   const uint32_t kinds[3] = {solver, reflector, side};
   const VkSpecializationMapEntry entries[3] = {
       {0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}, {2, 2 * sizeof(uint32_t), sizeof(uint32_t)}};
   const VkSpecializationInfo specialization{3, entries, sizeof(kinds), kinds};
-  return gpu::createComputePipeline(device, layout, module, &specialization, "main", VK_NULL_HANDLE,
+  return gpu::createComputePipeline(device, layout, module, &specialization, "main", cache,
                                     callbacks);
 }
 
 }  // namespace
 
-SolverPass createSolverPass(const gpu::Context& ctx) {
+SolverPass createSolverPass(const gpu::Context& ctx, VkPipelineCache cache) {
   const VkDevice device = ctx.device;
   SolverPass pass;
   const VkAllocationCallbacks* cb = pass.callbacks = ctx.allocationCallbacks;
@@ -52,10 +53,11 @@ SolverPass createSolverPass(const gpu::Context& ctx) {
     for (uint32_t side = 0; side < 2; ++side) {
       for (uint32_t reflector : {SPEC_REFLECTOR_SPHERE, SPEC_REFLECTOR_ELLIPSOID}) {
         pass.pipelines[solver][reflector][side] =
-            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, cb);
+            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, cache, cb);
       }
       pass.pipelines[solver][SPEC_REFLECTOR_CUBE_MAP][side] =
-          makePipeline(device, pass.cubeMapLayout, cubeMap, solver, SPEC_REFLECTOR_CUBE_MAP, side, cb);
+          makePipeline(device, pass.cubeMapLayout, cubeMap, solver, SPEC_REFLECTOR_CUBE_MAP, side,
+                       cache, cb);
     }
   }
   vkDestroyShaderModule(device, analytic, cb);  // the pipelines keep what they need

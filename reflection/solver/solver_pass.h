@@ -37,7 +37,8 @@ struct SolverPass {
   const VkAllocationCallbacks* callbacks = nullptr;  // the context's, for every object above
 };
 
-SolverPass createSolverPass(const gpu::Context& ctx);
+// Its pipelines are created through `cache` (a host's, or none).
+SolverPass createSolverPass(const gpu::Context& ctx, VkPipelineCache cache = VK_NULL_HANDLE);
 void destroySolverPass(VkDevice device, SolverPass& pass);
 
 // The reflector's cube map on the GPU: RGBA32F, linear filtering, clamped. Its

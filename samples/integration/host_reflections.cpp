@@ -96,8 +96,13 @@ HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& 
   desc.log = onModuleLog;
   desc.logUserData = &log;
   HostReflections reflections;
-  checkSpecular(specularCreateContext(&desc, &reflections.context), "specularCreateContext");
+  reflections.device = vk.device;
+  const VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  check(vkCreatePipelineCache(vk.device, &cacheInfo, nullptr, &reflections.pipelineCache),
+        "vkCreatePipelineCache");
+  desc.pipelineCache = reflections.pipelineCache;
   try {
+    checkSpecular(specularCreateContext(&desc, &reflections.context), "specularCreateContext");
     for (uint32_t m = 0; m < geometry.meshes.size(); ++m) {
       const HostMeshRange& range = geometry.meshes[m];
       SpecularMeshDesc mesh{SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(mesh)};
@@ -134,6 +139,8 @@ HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& 
 
 void destroyHostReflections(HostReflections& reflections) {
   specularDestroyContext(reflections.context);  // and its meshes and shapes
+  if (reflections.pipelineCache)
+    vkDestroyPipelineCache(reflections.device, reflections.pipelineCache, nullptr);
   reflections = HostReflections{};
 }
 

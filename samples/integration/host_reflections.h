@@ -22,6 +22,9 @@ void checkSpecular(SpecularResult result, const char* call);
 DeviceFilter reflectionDeviceFilter(VkInstance instance);
 
 struct HostReflections {
+  VkDevice device = VK_NULL_HANDLE;
+  // The host's pipeline cache, which the module creates all its pipelines through.
+  VkPipelineCache pipelineCache = VK_NULL_HANDLE;
   SpecularContext context = nullptr;
   std::vector<SpecularMesh> meshes;  // one per host mesh, same order
   SpecularReflectorShape mirror = nullptr;

@@ -4,6 +4,8 @@
 // module counting wrappers of both; whatever the module records or creates
 // over two frames must have gone through them. A module that called
 // libvulkan's exported entry points instead would leave every counter at zero.
+// The host also hands in a pipeline cache, which every pipeline the module
+// creates must have been created through.
 #include <atomic>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +25,8 @@ PFN_vkCmdPipelineBarrier2 realCmdPipelineBarrier2 = nullptr;
 PFN_vkCreateBuffer realCreateBuffer = nullptr;
 PFN_vkQueueSubmit realQueueSubmit = nullptr;
 PFN_vkQueueSubmit2 realQueueSubmit2 = nullptr;
+PFN_vkCreateComputePipelines realCreateComputePipelines = nullptr;
+PFN_vkCreateGraphicsPipelines realCreateGraphicsPipelines = nullptr;
 
 std::atomic<int> dispatches{0};
 std::atomic<int> indirectDraws{0};
@@ -30,6 +34,13 @@ std::atomic<int> barriers{0};
 std::atomic<int> buffersCreated{0};
 std::atomic<int> submits{0};
 std::atomic<int> deviceLookups{0};
+std::atomic<int> pipelines{0};
+std::atomic<int> pipelinesWithoutCache{0};  // created with no VkPipelineCache
+
+void countPipelines(VkPipelineCache cache, uint32_t count) {
+  pipelines += int(count);
+  if (!cache) pipelinesWithoutCache += int(count);
+}
 
 VKAPI_ATTR void VKAPI_CALL countCmdDispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y,
                                             uint32_t z) {
@@ -64,34 +75,42 @@ VKAPI_ATTR VkResult VKAPI_CALL countQueueSubmit2(VkQueue queue, uint32_t count,
   return realQueueSubmit2(queue, count, submitInfo, fence);
 }
 
+VKAPI_ATTR VkResult VKAPI_CALL countCreateComputePipelines(
+    VkDevice device, VkPipelineCache cache, uint32_t count, const VkComputePipelineCreateInfo* infos,
+    const VkAllocationCallbacks* allocator, VkPipeline* out) {
+  countPipelines(cache, count);
+  return realCreateComputePipelines(device, cache, count, infos, allocator, out);
+}
+VKAPI_ATTR VkResult VKAPI_CALL countCreateGraphicsPipelines(
+    VkDevice device, VkPipelineCache cache, uint32_t count, const VkGraphicsPipelineCreateInfo* infos,
+    const VkAllocationCallbacks* allocator, VkPipeline* out) {
+  countPipelines(cache, count);
+  return realCreateGraphicsPipelines(device, cache, count, infos, allocator, out);
+}
+
+// Remembers `real` in `slot` and hands out `wrapper` in its place.
+template <typename Function>
+PFN_vkVoidFunction substitute(Function& slot, PFN_vkVoidFunction real, Function wrapper) {
+  slot = reinterpret_cast<Function>(real);
+  return reinterpret_cast<PFN_vkVoidFunction>(wrapper);
+}
+
 // The wrapper for `name` (remembering the real one), or `real` itself.
 PFN_vkVoidFunction wrap(const char* name, PFN_vkVoidFunction real) {
   if (!real) return real;
   const auto is = [name](const char* n) { return std::strcmp(name, n) == 0; };
-  if (is("vkCmdDispatch")) {
-    realCmdDispatch = reinterpret_cast<PFN_vkCmdDispatch>(real);
-    return reinterpret_cast<PFN_vkVoidFunction>(countCmdDispatch);
-  }
-  if (is("vkCmdDrawIndexedIndirect")) {
-    realCmdDrawIndexedIndirect = reinterpret_cast<PFN_vkCmdDrawIndexedIndirect>(real);
-    return reinterpret_cast<PFN_vkVoidFunction>(countCmdDrawIndexedIndirect);
-  }
-  if (is("vkCmdPipelineBarrier2")) {
-    realCmdPipelineBarrier2 = reinterpret_cast<PFN_vkCmdPipelineBarrier2>(real);
-    return reinterpret_cast<PFN_vkVoidFunction>(countCmdPipelineBarrier2);
-  }
-  if (is("vkCreateBuffer")) {
-    realCreateBuffer = reinterpret_cast<PFN_vkCreateBuffer>(real);
-    return reinterpret_cast<PFN_vkVoidFunction>(countCreateBuffer);
-  }
-  if (is("vkQueueSubmit")) {
-    realQueueSubmit = reinterpret_cast<PFN_vkQueueSubmit>(real);
-    return reinterpret_cast<PFN_vkVoidFunction>(countQueueSubmit);
-  }
-  if (is("vkQueueSubmit2")) {
-    realQueueSubmit2 = reinterpret_cast<PFN_vkQueueSubmit2>(real);
-    return reinterpret_cast<PFN_vkVoidFunction>(countQueueSubmit2);
-  }
+  if (is("vkCmdDispatch")) return substitute(realCmdDispatch, real, countCmdDispatch);
+  if (is("vkCmdDrawIndexedIndirect"))
+    return substitute(realCmdDrawIndexedIndirect, real, countCmdDrawIndexedIndirect);
+  if (is("vkCmdPipelineBarrier2"))
+    return substitute(realCmdPipelineBarrier2, real, countCmdPipelineBarrier2);
+  if (is("vkCreateBuffer")) return substitute(realCreateBuffer, real, countCreateBuffer);
+  if (is("vkCreateComputePipelines"))
+    return substitute(realCreateComputePipelines, real, countCreateComputePipelines);
+  if (is("vkCreateGraphicsPipelines"))
+    return substitute(realCreateGraphicsPipelines, real, countCreateGraphicsPipelines);
+  if (is("vkQueueSubmit")) return substitute(realQueueSubmit, real, countQueueSubmit);
+  if (is("vkQueueSubmit2")) return substitute(realQueueSubmit2, real, countQueueSubmit2);
   return real;
 }
 
@@ -129,10 +148,15 @@ TEST(ApiLoader, EveryCallOfAFrameGoesThroughTheHostsProcAddr) {
   EXPECT_GT(buffersCreated.load(), 0);
   // It records into the host's command buffers and never submits itself.
   EXPECT_EQ(submits.load(), 0);
+  // Every pipeline it creates (the solver's compute variants included) goes
+  // through the pipeline cache the host handed in.
+  EXPECT_GT(pipelines.load(), 0);
+  EXPECT_EQ(pipelinesWithoutCache.load(), 0);
   std::printf("through the host's getInstanceProcAddr: %d dispatches, %d indirect draws, "
-              "%d barriers, %d buffers created, %d getDeviceProcAddr lookups\n",
+              "%d barriers, %d buffers created, %d pipelines (%d without the host's cache), "
+              "%d getDeviceProcAddr lookups\n",
               dispatches.load(), indirectDraws.load(), barriers.load(), buffersCreated.load(),
-              deviceLookups.load());
+              pipelines.load(), pipelinesWithoutCache.load(), deviceLookups.load());
 }
 
 }  // namespace
