@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include "tests/api/api_test_host.h"
@@ -20,6 +21,7 @@ namespace {
 
 constexpr uint32_t kSize = 128;
 constexpr uint32_t kMirror = 1;  // contactScene's instances: floor, mirror, touching sphere, box
+constexpr uint32_t kSphere = 2;
 
 using Shadows = host::RenderHostOptions::Shadows;
 
@@ -65,6 +67,41 @@ TEST_F(ApiOwnShadowsTest, ModuleShadowsMatchTheHostsShadowMaps) {
               ownVsHost.meanAbsError, noneVsHost.meanAbsError);
   EXPECT_GT(noneVsHost.meanAbsError, 0.002);  // the reflected shadows matter here
   EXPECT_LT(ownVsHost.meanAbsError, 0.05 * noneVsHost.meanAbsError);
+}
+
+// Two frame slots, the sphere moved between frames: each frame's own maps are
+// drawn in its slot from that frame's instances, so they follow the moving
+// caster exactly as the host's redrawn maps do.
+TEST_F(ApiOwnShadowsTest, ModuleShadowsFollowAMovingCasterInEachSlot) {
+  const passes_test::TestScene t = passes_test::contactScene();
+  host::RenderHostOptions options;
+  options.framesInFlight = 2;
+  options.shadows = Shadows::ModulePass;
+  TestHost own = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  options.shadows = Shadows::HostMaps;
+  TestHost hostMaps = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  const glm::vec3 sphere0 = glm::vec3(t.scene.instances[kSphere].transform[3]);
+  Frame previous;
+  for (uint32_t f = 0; f < 3; ++f) {
+    const glm::mat4 moved = glm::translate(glm::mat4(1.0f), glm::vec3(0.25f * float(f), 0.0f, 0.0f)) *
+                            t.scene.instances[kSphere].transform;
+    moveInstance(ctx(), commandPool(), own, kSphere, moved);
+    moveInstance(ctx(), commandPool(), hostMaps, kSphere, moved);
+    const Frame ownFrame = renderFrame(ctx(), commandPool(), own, t.camera, f % 2);
+    const Frame hostFrame = renderFrame(ctx(), commandPool(), hostMaps, t.camera, f % 2);
+    const image::Mask mirror = idMask(hostFrame.instanceIds, kMirror, kSize);
+    const double error = compareOn(ownFrame.image, hostFrame.image, mirror).meanAbsError;
+    std::printf("frame %u (sphere at x %.2f): own vs host maps mean %.6f\n", f,
+                double(sphere0.x) + 0.25 * f, error);
+    EXPECT_LT(error, 1e-4) << "frame " << f;
+    if (f > 0) {
+      const double change = compareOn(ownFrame.image, previous.image, mirror).meanAbsError;
+      EXPECT_GT(change, 10 * error + 1e-4) << "frame " << f << ": the reflection did not change";
+    }
+    previous = ownFrame;
+  }
+  destroyTestHost(device(), hostMaps);
+  destroyTestHost(device(), own);
 }
 
 TEST_F(ApiOwnShadowsTest, BadOptionsAreRefused) {
