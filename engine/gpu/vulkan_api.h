@@ -12,11 +12,11 @@
 // serves every device of every instance made through the same loader.
 //
 // volk's pointers carry the prototypes' names (vkCmdDispatch is a variable
-// here), so a program must not link engine/gpu together with code compiled
-// against libvulkan's prototypes (samples/integration, the package's
-// consumer): the linker would bind that code's calls to these variables.
-// Such hosts reach the module through its shared library, whose version
-// script keeps volk's symbols local.
+// here), so code compiled against libvulkan's prototypes (samples/
+// integration, the package's consumer) must not use engine/gpu in the same
+// program: once volk's object is linked in, the linker binds that code's
+// calls to these variables. Such hosts reach the module through its shared
+// library, whose version script keeps volk's symbols local.
 #ifndef VK_NO_PROTOTYPES
 #define VK_NO_PROTOTYPES
 #endif
