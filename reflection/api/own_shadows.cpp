@@ -23,8 +23,9 @@ constexpr VkFormat kShadowFormat = kOwnShadowFormat;
 constexpr uint32_t kMinMapSize = 16;
 constexpr uint32_t kMaxMapSize = 8192;
 
-// engine/render's defaults (its ShadowSettings), so a host's maps and the
-// module's look alike: 3x3-texel PCF, bias 2 + 1.5 slope, one texel normal offset.
+// lighting::ShadowSettings' defaults, the project's renderer's too, so its maps
+// and the module's look alike: 3x3-texel PCF, bias 2 + 1.5 slope, one texel
+// normal offset.
 lighting::ShadowSettings settingsFor(const SpecularContextDesc& desc) {
   lighting::ShadowSettings settings;
   settings.resolution = desc.ownShadowMapSize;

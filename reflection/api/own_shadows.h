@@ -1,7 +1,7 @@
 #pragma once
 // The module's own shadow pass (SpecularContextDesc::ownShadowMapSize), for a
 // host that hands in no shadow maps: each such frame's lights get layers
-// planned over ownShadowBounds with engine/lighting's frusta (as engine/render
+// planned over ownShadowBounds with engine/lighting's frusta (as the renderer
 // plans its own), drawn from the frame's instances (and reflectors without
 // one) into the slot's depth array, and sampled by the reflected scene
 // exactly as host maps are. Internal to reflection/api.
