@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 2, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 3, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -291,8 +291,8 @@ typedef struct SpecularContextDesc {
   VkDevice device; /* created with the features specularQueryRequirements lists */
   uint32_t queueFamilyIndex; /* of the queue the host submits the recorded work on;
                                 needs graphics and compute */
-  PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required */
-  PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required */
+  PFN_vkGetInstanceProcAddr getInstanceProcAddr; /* required: every function is loaded through it */
+  PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required (see "Function loading") */
   /* Optional: passed to every vkCreate* / vkDestroy* / vkAllocateMemory /
    * vkFreeMemory the module makes on `device`; must outlive the context.
    * specularDestroyContext frees everything allocated through them. */
@@ -326,22 +326,56 @@ typedef struct SpecularContextDesc {
    * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
    * its size (see "Errors"). */
   VkDeviceSize deviceMemoryBudget;
+
+  /* Fields added in version 0.3 (zero for an older host: off). */
+
+  /* The module's own shadow pass, for a host that has no shadow maps: when
+   * not 0, every frame whose shadows.depthArrayView is null is lit with
+   * shadow maps the module draws in that frame (recorded before its
+   * reflection passes, into its own per-slot D32_SFLOAT array of
+   * ownShadowMapSize x ownShadowMapSize texels a layer, 16 to 8192), from
+   * every instance of the frame and every reflector that has none, all
+   * two-sided occluders. Layers per light, fitted to ownShadowBounds: a
+   * directional light one orthographic layer over the box; a spot light of
+   * outer cone up to 60 degrees one perspective layer over its cone; a point
+   * light or a wider spot six 90-degree cube faces. Filtering: 3x3-texel
+   * PCF (4 bilinear compare taps), the receiver moved one texel along its
+   * normal, depth bias 2 + 1.5 slope. A frame that gives shadow maps uses the
+   * host's, as before. 0: off (unshadowed without host maps). D32_SFLOAT
+   * then needs what SpecularRequirements::shadowMapFormat lists
+   * (SPECULAR_ERROR_UNSUPPORTED_FORMAT otherwise). */
+  uint32_t ownShadowMapSize;
+  /* With ownShadowMapSize: the world box, min x, y, z then max x, y, z, that
+   * holds every shadow caster and receiver of every frame (a level's
+   * bounds); finite, min <= max. Outside it nothing is shadowed. */
+  float ownShadowBounds[6];
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan
- * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
- * requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT otherwise), and
- * creates its pipelines. Records and submits nothing.
+ * function it calls through getInstanceProcAddr (see "Function loading"),
+ * checks the requirements (SPECULAR_ERROR_UNSUPPORTED_DEVICE / _FORMAT
+ * otherwise), and creates its pipelines. Records and submits nothing.
  * Device memory: a few blocks of memoryBlockSize per memory type, with
  * allocationCallbacks, within deviceMemoryBudget (see SpecularContextDesc);
  * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY when the budget (or the device) cannot
  * hold the context's own stand-in images.
- * Limits of this version, stated so a host can rely on them (the ABI stays
- * when they go): physical-device queries go through getInstanceProcAddr, but
- * device-level calls use the Vulkan loader's exported entry points (libvulkan,
- * which dispatch on the VkDevice, so any device made through the loader
- * works; a host that bypasses the loader is not supported yet); the solver's
- * own compute pipelines do not use pipelineCache (the others do). */
+ *
+ * Function loading: the library links no Vulkan library and calls no
+ * exported vk* symbol. Every function, device-level ones included, is loaded
+ * through getInstanceProcAddr(instance, name); the entry points it returns
+ * for device-level commands dispatch on their VkDevice / VkCommandBuffer /
+ * VkQueue (Vulkan requires this of vkGetInstanceProcAddr), so one set works
+ * for every device. getDeviceProcAddr must be set but is not called by this
+ * version. The loaded functions are one process-wide set per copy of the
+ * library, replaced by each specularCreateContext, hence two rules for a
+ * process with several contexts (several devices or instances): all must be
+ * given getInstanceProcAddr functions whose entry points serve all of them
+ * (the Vulkan loader's do, with or without layers; one driver's own
+ * getInstanceProcAddr for one instance and another's for a second is not
+ * supported), and specularCreateContext must not run while another thread is
+ * inside a call of this library. A function the host's getInstanceProcAddr
+ * does not give fails with SPECULAR_ERROR_INVALID_ARGUMENT naming it.
+ * Every pipeline the module creates goes through pipelineCache when set. */
 SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularContext* context);
 
 /* Destroys the context and everything still alive that was created from it.
@@ -515,7 +549,8 @@ typedef struct SpecularLightShadow {
   float unused[2];
 } SpecularLightShadow;
 
-/* Shadow maps the host already drew. Layer l is sampled at
+/* Shadow maps the host already drew (or none: then the module's own, when
+ * SpecularContextDesc::ownShadowMapSize is set, or no shadows). Layer l is sampled at
  * layerMatrices[l] * worldPosition (a world -> Vulkan clip matrix; depth 0
  * near, stored depth compared LESS_OR_EQUAL with the receiver's: lit when the
  * receiver's depth <= the stored one), with a linear-filtered comparison

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <vulkan/vulkan.h>
+#include "engine/gpu/vulkan_api.h"
 
 #include "engine/render/renderer.h"
 #include "engine/scene/scene.h"
@@ -43,6 +43,11 @@ struct RenderHostOptions {
   // empty: every reflector the scene marks, an analytic one clipped to its
   // mesh's bounds. A setup's CPU cube map is not used, only its face size.
   std::vector<reflection::ReflectorSetup> reflectors;
+  // The reflected scene's shadows: the renderer's shadow maps handed in every
+  // frame, the module's own shadow pass (SpecularContextDesc::ownShadowMapSize
+  // at the renderer's map size, over the scene's bounds), or none.
+  enum class Shadows { HostMaps, ModulePass, None };
+  Shadows shadows = Shadows::HostMaps;
 };
 
 struct RenderHost {

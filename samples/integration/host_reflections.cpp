@@ -79,23 +79,30 @@ DeviceFilter reflectionDeviceFilter(VkInstance instance) {
 }
 
 HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& geometry,
-                                      uint32_t framesInFlight, MessageLog& log) {
+                                      uint32_t framesInFlight, MessageLog& log,
+                                      PFN_vkGetInstanceProcAddr getInstanceProcAddr,
+                                      PFN_vkGetDeviceProcAddr getDeviceProcAddr) {
   SpecularContextDesc desc{SPECULAR_STRUCT_TYPE_CONTEXT_DESC, sizeof(desc)};
   desc.headerVersion = SPECULAR_HEADER_VERSION;
   desc.instance = vk.instance;
   desc.physicalDevice = vk.physicalDevice;
   desc.device = vk.device;
   desc.queueFamilyIndex = vk.queueFamily;
-  desc.getInstanceProcAddr = vkGetInstanceProcAddr;
-  desc.getDeviceProcAddr = vkGetDeviceProcAddr;
+  desc.getInstanceProcAddr = getInstanceProcAddr ? getInstanceProcAddr : vkGetInstanceProcAddr;
+  desc.getDeviceProcAddr = getDeviceProcAddr ? getDeviceProcAddr : vkGetDeviceProcAddr;
   desc.framesInFlight = framesInFlight;
   desc.colorFormat = kHostColorFormat;
   desc.maskSource = SPECULAR_MASK_SOURCE_DEPTH;  // every host has its depth buffer
   desc.log = onModuleLog;
   desc.logUserData = &log;
   HostReflections reflections;
-  checkSpecular(specularCreateContext(&desc, &reflections.context), "specularCreateContext");
+  reflections.device = vk.device;
+  const VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+  check(vkCreatePipelineCache(vk.device, &cacheInfo, nullptr, &reflections.pipelineCache),
+        "vkCreatePipelineCache");
+  desc.pipelineCache = reflections.pipelineCache;
   try {
+    checkSpecular(specularCreateContext(&desc, &reflections.context), "specularCreateContext");
     for (uint32_t m = 0; m < geometry.meshes.size(); ++m) {
       const HostMeshRange& range = geometry.meshes[m];
       SpecularMeshDesc mesh{SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(mesh)};
@@ -132,6 +139,8 @@ HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& 
 
 void destroyHostReflections(HostReflections& reflections) {
   specularDestroyContext(reflections.context);  // and its meshes and shapes
+  if (reflections.pipelineCache)
+    vkDestroyPipelineCache(reflections.device, reflections.pipelineCache, nullptr);
   reflections = HostReflections{};
 }
 

@@ -22,14 +22,21 @@ void checkSpecular(SpecularResult result, const char* call);
 DeviceFilter reflectionDeviceFilter(VkInstance instance);
 
 struct HostReflections {
+  VkDevice device = VK_NULL_HANDLE;
+  // The host's pipeline cache, which the module creates all its pipelines through.
+  VkPipelineCache pipelineCache = VK_NULL_HANDLE;
   SpecularContext context = nullptr;
   std::vector<SpecularMesh> meshes;  // one per host mesh, same order
   SpecularReflectorShape mirror = nullptr;
 };
 
 // `log` gets the module's warnings and errors (it must outlive the context).
+// The module loads its functions through getInstanceProcAddr /
+// getDeviceProcAddr (null: the loader's).
 HostReflections createHostReflections(const HostVulkan& vk, const HostGeometry& geometry,
-                                      uint32_t framesInFlight, MessageLog& log);
+                                      uint32_t framesInFlight, MessageLog& log,
+                                      PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr,
+                                      PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr);
 // After the GPU finished every frame (destroyHostFrames waits for them).
 void destroyHostReflections(HostReflections& reflections);
 
