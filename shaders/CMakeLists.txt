@@ -21,10 +21,14 @@ specular_add_shaders(specular_shaders
   host/host_transform.comp
   host/host_results_to_world.comp
   host/host_compact.comp
+  host/host_edges_analytic.comp
+  host/host_edges_classify.comp
+  host/host_edges_cube.comp
   host/host_reflector.vert
   host/host_mask_id.frag
   host/host_mask_depth.frag
   host/host_reflected.vert
+  host/host_reflected_edges.vert
   host/host_reflected.frag
   host/host_composite.frag
 )

@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 2, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 3, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -280,6 +280,20 @@ typedef enum SpecularSolver {
   SPECULAR_SOLVER_RH06 = 1    /* the paper's triangle secant method */
 } SpecularSolver;
 
+/* What is drawn between the reflected vertices (added in version 0.3). */
+typedef enum SpecularEdges {
+  /* The default: a triangle whose reflection ends inside it (some vertices
+   * beyond the reflector's contour seen from the eye or its clip plane, or
+   * inside it) is cut where it ends, the new boundary points solved like
+   * vertices; and an edge whose true reflection leaves the straight chord by
+   * more than refinePixels at its midpoint is split there, recursively up to
+   * refineLevels halvings. */
+  SPECULAR_EDGES_CLIP_AND_REFINE = 0,
+  SPECULAR_EDGES_CLIP = 1,    /* cut, but every edge a straight chord */
+  SPECULAR_EDGES_VERTICES = 2 /* the paper's: a triangle is drawn only when its three
+                                 vertices reflect, with straight edges */
+} SpecularEdges;
+
 typedef struct SpecularContextDesc {
   SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_CONTEXT_DESC */
   uint32_t structSize;
@@ -326,6 +340,11 @@ typedef struct SpecularContextDesc {
    * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
    * its size (see "Errors"). */
   VkDeviceSize deviceMemoryBudget;
+
+  /* Fields added in version 0.3 (zero: their default). */
+  SpecularEdges edges;
+  uint32_t refineLevels; /* CLIP_AND_REFINE: halvings of an edge at most, 1 to 8; 0: 3 */
+  float refinePixels;    /* CLIP_AND_REFINE: the chord's allowed miss, in (0, 100] pixels; 0: 0.5 */
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan

@@ -8,6 +8,7 @@ add_library(specular_reflections
   api_objects.cpp
   api_pipelines.cpp
   cube_build.cpp
+  edge_pass.cpp
   frame_plan.cpp
   frame_record.cpp
   frame_slot.cpp

@@ -15,6 +15,7 @@
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/api_state.h"
+#include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/requirements.h"
 
@@ -147,6 +148,7 @@ void destroyContextObjects(SpecularContext_T& c) {
     if (shape->cube.image.image) destroyReflectorCubeMap(device, shape->cube);
   c.shapes.clear();
   c.meshes.clear();
+  destroyEdgePipelines(device, c.edgePipelines);
   destroyPipelines(device, c.pipelines);
   if (c.solverPass.analyticSetLayout) destroySolverPass(device, c.solverPass);
   const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
@@ -178,6 +180,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     auto c = std::make_unique<SpecularContext_T>();
     c->desc = readDesc(desc);
     c->solver = solverOptions(c->desc);
+    c->edges = edgeOptions(c->desc);
     const RequirementCheck check =
         checkRequirements(c->desc.instance, c->desc.physicalDevice, c->desc.getInstanceProcAddr,
                           c->desc.colorFormat, VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED);
@@ -202,6 +205,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     c->pipelines = createPipelines(c->gpu.device, c->desc.pipelineCache, c->desc.colorFormat,
                                    c->depthStencilFormat, c->desc.maskSource,
                                    c->desc.allocationCallbacks);
+    createEdgeLayouts(*c);
     c->slots.resize(c->desc.framesInFlight);
     c->slotReleases.resize(c->desc.framesInFlight);
     *context = c.release();

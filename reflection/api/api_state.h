@@ -53,6 +53,11 @@ struct SlotReflector {
   gpu::Buffer results;    // SolverResult per world vertex
   gpu::Buffer commands;   // VkDrawIndexedIndirectCommand per instance
   gpu::Buffer compacted;  // uint32 per index of every instance
+  gpu::Buffer edgeVertices;  // HostEdgeVertex per edge slot of every instance
+  gpu::Buffer edgeDraws;     // VkDrawIndirectCommand per instance
+  gpu::Buffer edgeParams;    // HostEdgeParams (Upload)
+  gpu::Buffer edgeWork;      // uint32 per triangle of every instance: those the edge pass works on
+  gpu::Buffer edgeDispatch;  // uvec4 per instance: VkDispatchIndirectCommand and the count
 };
 
 struct FrameSlot {
@@ -65,6 +70,8 @@ struct FrameSlot {
   gpu::Buffer lightShadows; // LightShadow[] (Upload)
   gpu::Buffer shadowMatrices;  // mat4[] (Upload)
   gpu::Buffer initialCommands;  // VkDrawIndexedIndirectCommand[] (Upload)
+  gpu::Buffer initialEdgeDraws;  // VkDrawIndirectCommand[] (Upload)
+  gpu::Buffer initialEdgeDispatch;  // uvec4[] (Upload)
   std::vector<SlotReflector> reflectors;
   VkDescriptorPool pool = VK_NULL_HANDLE;
   uint32_t poolReflectors = 0;  // the pool holds sets for this many reflectors,
@@ -97,6 +104,27 @@ struct Pipelines {
   const VkAllocationCallbacks* callbacks = nullptr;  // the host's, for every object above
 };
 
+// The edge pass (edge_pass.h): layouts made with the context, pipelines made
+// when a frame first needs them.
+struct EdgePipelines {
+  VkDescriptorSetLayout set = VK_NULL_HANDLE;          // set 1 of the pass
+  VkDescriptorSetLayout cubeSet = VK_NULL_HANDLE;      // set 2: a mesh reflector's cube map
+  VkDescriptorSetLayout drawVertices = VK_NULL_HANDLE; // set 3 of the extra draw
+  VkPipelineLayout computeLayout = VK_NULL_HANDLE;
+  VkPipelineLayout drawLayout = VK_NULL_HANDLE;
+  VkPipeline classify = VK_NULL_HANDLE;
+  VkPipeline compute[3][2] = {};  // [SPEC_REFLECTOR_*][SPEC_MIRROR_*]
+  VkPipeline draw = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks = nullptr;
+};
+
+// SpecularContextDesc's edge settings with their defaults filled in.
+struct EdgeOptions {
+  SpecularEdges mode = SPECULAR_EDGES_CLIP_AND_REFINE;
+  uint32_t refineLevels = 3;
+  float refinePixels = 0.5f;
+};
+
 }  // namespace spec::reflection::api
 
 struct SpecularContext_T {
@@ -108,6 +136,8 @@ struct SpecularContext_T {
   VkFormat depthStencilFormat = VK_FORMAT_UNDEFINED;
   spec::reflection::SolverPass solverPass;
   spec::reflection::api::Pipelines pipelines;
+  spec::reflection::api::EdgeOptions edges;
+  spec::reflection::api::EdgePipelines edgePipelines;
   VkSampler pointSampler = VK_NULL_HANDLE;
   VkSampler shadowSampler = VK_NULL_HANDLE;  // comparison, linear
   spec::gpu::Image white;          // 1x1 base colour stand-in

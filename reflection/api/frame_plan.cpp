@@ -9,6 +9,7 @@
 
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
+#include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/host_instance.h"
 #include "engine/base/error.h"
@@ -128,7 +129,8 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
                float(f.extent.height) * float(f.extent.height));
   const SolverView worldView{plan.eye, focal + halfDiagonalSquared / focal};
 
-  uint64_t vertices = 0, indices = 0;
+  uint64_t vertices = 0, indices = 0, edgeVertices = 0;
+  const bool edges = c.edges.mode != SPECULAR_EDGES_VERTICES;
   plan.objectToWorld.resize(f.instanceCount);
   for (uint32_t i = 0; i < f.instanceCount; ++i) {
     const std::string name = "frame.instances[" + std::to_string(i) + "]";
@@ -142,11 +144,17 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
                                    uint32_t(vertices), uint32_t(indices)));
     vertices += mesh.desc.vertexCount;
     indices += mesh.desc.indexCount;
-    if (vertices > UINT32_MAX || indices > UINT32_MAX)
+    if (edges) {
+      plan.drawn.back().edgeFirst = uint32_t(std::min<uint64_t>(edgeVertices, UINT32_MAX));
+      plan.drawn.back().edgeCapacity = uint32_t(std::min<uint64_t>(edgeSlots(mesh.desc.indexCount), UINT32_MAX));
+      edgeVertices += edgeSlots(mesh.desc.indexCount);
+    }
+    if (vertices > UINT32_MAX || indices > UINT32_MAX || edgeVertices > UINT32_MAX)
       bad("frame.instances: more than 2^32 - 1 vertices or indices in all");
   }
   plan.worldVertices = uint32_t(vertices);
   plan.indices = uint32_t(indices);
+  plan.edgeVertices = uint32_t(edgeVertices);
 
   for (uint32_t r = 0; r < f.reflectorCount; ++r) {
     const std::string name = "frame.reflectors[" + std::to_string(r) + "]";
@@ -292,6 +300,7 @@ void bindFrame(SpecularContext_T& c, FramePlan& plan) {
   needs.reflectors = uint32_t(plan.reflectors.size());
   needs.worldVertices = plan.worldVertices;
   needs.indices = plan.indices;
+  needs.edgeVertices = plan.edgeVertices;
   needs.instances = f.instanceCount;
   needs.drawn = uint32_t(plan.drawn.size());
   needs.lights = f.lightCount;

@@ -46,6 +46,7 @@ struct FramePlan {
   float projection32 = 0.0f;
   uint32_t worldVertices = 0;
   uint32_t indices = 0;
+  uint32_t edgeVertices = 0;  // extra vertex slots of the edge pass (0: edges off)
   std::vector<glm::mat4> objectToWorld;        // per host instance
   std::vector<gpu_shared::HostInstance> drawn;  // instances, then reflectors
   std::vector<VkDescriptorSet> instanceMeshSets;     // per host instance

@@ -10,6 +10,7 @@
 #include "engine/gpu/rendering.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
+#include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_plan.h"
 
 namespace spec::reflection::api {
@@ -49,9 +50,10 @@ void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAtt
 
 class Recorder {
  public:
-  Recorder(SpecularContext_T& c, const FramePlan& plan, VkCommandBuffer cmd)
+  Recorder(SpecularContext_T& c, const FramePlan& plan, const std::vector<EdgeSets>& edges,
+           VkCommandBuffer cmd)
       : c_(c), p_(c.pipelines), plan_(plan), f_(*plan.frame), slot_(c.slots[plan.slotIndex]),
-        cmd_(cmd) {}
+        edges_(edges), cmd_(cmd) {}
 
   void record() {
     if (!c_.standInsCleared) clearStandIns();
@@ -151,15 +153,32 @@ class Recorder {
                        kStorageRead | VK_ACCESS_2_TRANSFER_READ_BIT);
   }
 
-  // Per reflector, every other instance's triangles whose vertices converged.
+  // Per reflector, every other instance's triangles whose vertices converged
+  // (the paper's edges), or the edge pass: those, plus the clipped and
+  // subdivided ones as extra triangles.
   void compact() {
     for (uint32_t r = 0; r < plan_.reflectors.size(); ++r) {
       if (!plan_.reflectors[r].onScreen || f_.instanceCount == 0) continue;
       const VkBufferCopy copy{0, 0, f_.instanceCount * sizeof(VkDrawIndexedIndirectCommand)};
       vkCmdCopyBuffer(cmd_, slot_.initialCommands.buffer, slot_.reflectors[r].commands.buffer, 1, &copy);
+      if (!edges_.empty()) recordEdgeDrawReset(cmd_, c_, plan_, r);
     }
     gpu::memoryBarrier(cmd_, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute,
                        kStorageRead | kStorageWrite);
+    if (!edges_.empty()) {
+      for (uint32_t r = 0; r < plan_.reflectors.size(); ++r)
+        if (plan_.reflectors[r].onScreen) recordEdgePass(cmd_, c_, plan_, r, edges_[r]);
+    } else {
+      compactVertices();
+    }
+    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
+                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
+                           VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
+                           kStorageRead);
+  }
+
+  void compactVertices() {
     bindCompute(p_.compact);
     for (const PlannedReflector& x : plan_.reflectors) {
       if (!x.onScreen) continue;
@@ -173,9 +192,6 @@ class Recorder {
         vkCmdDispatch(cmd_, groups(plan_.drawn[i].triangleCount), 1, 1);
       }
     }
-    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
-                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT,
-                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT);
   }
 
   gpu_shared::HostDrawPush drawPush(const PlannedReflector& x) const {
@@ -264,6 +280,7 @@ class Recorder {
                                i * sizeof(VkDrawIndexedIndirectCommand), 1,
                                sizeof(VkDrawIndexedIndirectCommand));
     }
+    if (!edges_.empty()) recordEdgeDraws(cmd_, c_, plan_, r, edges_[r], drawPush(x));
     vkCmdEndRendering(cmd_);
   }
 
@@ -311,6 +328,7 @@ class Recorder {
   const FramePlan& plan_;
   const SpecularFrameDesc& f_;
   FrameSlot& slot_;
+  const std::vector<EdgeSets>& edges_;  // per reflector; empty: the paper's edges
   VkCommandBuffer cmd_;
 };
 
@@ -359,7 +377,8 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     FramePlan plan = planFrame(*context, *frame);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
-    Recorder(*context, plan, commandBuffer).record();
+    const std::vector<EdgeSets> edges = bindEdges(*context, plan);
+    Recorder(*context, plan, edges, commandBuffer).record();
     FrameSlot& slot = context->slots[plan.slotIndex];
     slot.worldVertexCount = plan.worldVertices;
     slot.onScreen.assign(plan.reflectors.size(), false);

@@ -8,6 +8,7 @@
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "shared/host_api.h"
+#include "shared/host_edges.h"
 #include "shared/render_types.h"
 #include "shared/shading.h"
 #include "shared/solver_types.h"
@@ -47,7 +48,9 @@ void destroyImages(VkDevice device, FrameSlot& slot) {
 }
 
 void destroyReflector(VkDevice device, SlotReflector& r) {
-  gpu::Buffer* buffers[] = {&r.local, &r.results, &r.commands, &r.compacted};
+  gpu::Buffer* buffers[] = {&r.local,        &r.results,   &r.commands,  &r.compacted,
+                            &r.edgeVertices, &r.edgeDraws, &r.edgeParams, &r.edgeWork,
+                            &r.edgeDispatch};
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
 }
@@ -95,14 +98,22 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
   ensureBuffer(ctx, slot.initialCommands,
                VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand), 0, kUpload,
                name + "'s draw commands");
+  ensureBuffer(ctx, slot.initialEdgeDraws,
+               VkDeviceSize(needs.instances) * sizeof(VkDrawIndirectCommand), 0, kUpload,
+               name + "'s edge draw commands");
+  ensureBuffer(ctx, slot.initialEdgeDispatch, VkDeviceSize(needs.instances) * sizeof(glm::uvec4),
+               0, kUpload, name + "'s edge dispatches");
   // The largest per-reflector buffers, refused before any of them is allocated.
   const std::string vertices = " of " + std::to_string(needs.worldVertices) + " world vertices";
   const std::string indices = " of " + std::to_string(needs.indices) + " indices";
+  const std::string slots = " of " + std::to_string(needs.edgeVertices) + " slots";
   if (needs.reflectors > 0) {
     checkStorageRange(ctx, VkDeviceSize(needs.worldVertices) * sizeof(gpu_shared::SolverResult),
                       name + ": solver results" + vertices);
     checkStorageRange(ctx, VkDeviceSize(needs.indices) * sizeof(uint32_t),
                       name + ": compacted indices" + indices);
+    checkStorageRange(ctx, VkDeviceSize(needs.edgeVertices) * sizeof(gpu_shared::HostEdgeVertex),
+                      name + ": edge vertices" + slots);
   }
   if (slot.reflectors.size() < needs.reflectors) slot.reflectors.resize(needs.reflectors);
   for (uint32_t i = 0; i < needs.reflectors; ++i) {
@@ -120,10 +131,24 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
     ensureBuffer(ctx, r.compacted, VkDeviceSize(needs.indices) * sizeof(uint32_t),
                  kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice,
                  reflector + "compacted indices" + indices);
+    if (needs.edgeVertices == 0) continue;  // the paper's edges: no edge pass
+    ensureBuffer(ctx, r.edgeVertices,
+                 VkDeviceSize(needs.edgeVertices) * sizeof(gpu_shared::HostEdgeVertex), kStorage,
+                 kDevice, reflector + "edge vertices" + slots);
+    ensureBuffer(ctx, r.edgeDraws, VkDeviceSize(needs.instances) * sizeof(VkDrawIndirectCommand),
+                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice,
+                 reflector + "edge draw commands");
+    ensureBuffer(ctx, r.edgeParams, sizeof(gpu_shared::HostEdgeParams), kStorage, kUpload,
+                 reflector + "edge parameters");
+    ensureBuffer(ctx, r.edgeWork, VkDeviceSize(needs.indices / 3) * sizeof(uint32_t), kStorage,
+                 kDevice, reflector + "edge work list" + indices);
+    ensureBuffer(ctx, r.edgeDispatch, VkDeviceSize(needs.instances) * sizeof(glm::uvec4),
+                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice,
+                 reflector + "edge dispatches");
   }
 
-  // Per reflector: a compute set, a draw set and a solver set; plus the mesh
-  // and texture sets. Sized with headroom, recreated when outgrown.
+  // Per reflector: a compute set, a draw set, a solver set and the edge pass's
+  // three; plus the mesh and texture sets. Sized with headroom, recreated when outgrown.
   const uint32_t reflectors = std::max(needs.reflectors, 1u);
   if (!slot.pool || slot.poolReflectors < reflectors || slot.poolMeshes < needs.meshSets ||
       slot.poolTextures < needs.textureSets) {
@@ -131,11 +156,12 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
     slot.poolReflectors = std::max(slot.poolReflectors, reflectors * 2);
     slot.poolMeshes = std::max(slot.poolMeshes, needs.meshSets * 2 + 4);
     slot.poolTextures = std::max(slot.poolTextures, needs.textureSets * 2 + 4);
-    const uint32_t sets = 3 * slot.poolReflectors + slot.poolMeshes + slot.poolTextures;
+    const uint32_t sets = 6 * slot.poolReflectors + slot.poolMeshes + slot.poolTextures;
     const VkDescriptorPoolSize sizes[] = {
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-         (5 + 5 + 2) * slot.poolReflectors + 4 * slot.poolMeshes},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (4 + 1) * slot.poolReflectors + slot.poolTextures}};
+         (5 + 5 + 2 + 10 + 1) * slot.poolReflectors + 4 * slot.poolMeshes},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         (4 + 1 + 1) * slot.poolReflectors + slot.poolTextures}};
     slot.pool = gpu::createDescriptorPool(device, sets, sizes, ctx.allocationCallbacks);
   } else {
     VK_CHECK(vkResetDescriptorPool(device, slot.pool, 0));
@@ -145,8 +171,10 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
 void destroyFrameSlot(const gpu::Context& ctx, FrameSlot& slot) {
   const VkDevice device = ctx.device;
   destroyImages(device, slot);
-  gpu::Buffer* buffers[] = {&slot.instances, &slot.lights, &slot.lightShadows,
-                            &slot.shadowMatrices, &slot.initialCommands};
+  gpu::Buffer* buffers[] = {&slot.instances,       &slot.lights,
+                            &slot.lightShadows,    &slot.shadowMatrices,
+                            &slot.initialCommands, &slot.initialEdgeDraws,
+                            &slot.initialEdgeDispatch};
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
   for (SlotReflector& r : slot.reflectors) destroyReflector(device, r);

@@ -15,6 +15,7 @@ struct SlotNeeds {
   uint32_t reflectors = 0;      // on screen or not: one SlotReflector each
   uint32_t worldVertices = 0;   // all instances' vertices
   uint32_t indices = 0;         // all instances' indices
+  uint32_t edgeVertices = 0;    // all instances' extra vertex slots (0: edges off)
   uint32_t instances = 0;       // host instances (indirect commands)
   uint32_t drawn = 0;           // HostInstance entries: instances + reflectors
   uint32_t lights = 0;

@@ -60,6 +60,7 @@ void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer
                                                                : SPECULAR_SOLVER_ROBUST;
   hostOptions.maxIterations = options.solver.maxIterations;
   hostOptions.tolerancePixels = options.solver.tolerancePx;
+  hostOptions.edges = options.edges;
   hostOptions.meshCubeFaceSize = options.meshCubeFaceSize;
   hostOptions.reflectors = std::move(setups);
   r.exact = host::createRenderHost(ctx, pool, *r.renderer, *r.scene, hostOptions);

@@ -22,6 +22,7 @@
 #include "engine/gpu/timestamps.h"
 #include "engine/image/image.h"
 #include "engine/render/gpu_scene.h"
+#include "specular/reflections.h"
 #include "engine/render/renderer.h"
 #include "engine/scene/scene.h"
 #include "samples/host/envmap_reflections.h"
@@ -48,6 +49,7 @@ struct ReflectionRenderOptions {
   uint32_t height = 512;
   ReflectionMethod method = ReflectionMethod::Exact;
   SolverOptions solver;             // Exact (device Gpu only: the module solves on the GPU)
+  SpecularEdges edges = SPECULAR_EDGES_CLIP_AND_REFINE;  // Exact: between the vertices
   EnvMapOptions envMap;             // EnvMap
   render::RendererOptions renderer;  // the main view's shadows
   std::vector<ReflectorSetup> reflectors;  // empty: defaultReflectorSetups(scene, meshCubeFaceSize)

@@ -173,6 +173,7 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
   desc.solver = options.solver;
   desc.maxIterations = options.maxIterations;
   desc.tolerancePixels = options.tolerancePixels;
+  desc.edges = options.edges;
   desc.log = captureLog;
   check(specularCreateContext(&desc, &host.context), "specularCreateContext");
   try {

@@ -35,6 +35,7 @@ struct RenderHostOptions {
   SpecularSolver solver = SPECULAR_SOLVER_ROBUST;
   uint32_t maxIterations = 0;  // 0: the module's default
   float tolerancePixels = 0.0f;
+  SpecularEdges edges = SPECULAR_EDGES_CLIP_AND_REFINE;  // between the reflected vertices
   uint32_t meshCubeFaceSize = 256;
   VkFormat colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // engine/render's colour target
   // ID_IMAGE: the renderer's instance ids (exact); DEPTH: its depth buffer.

@@ -40,6 +40,10 @@ const char* kRenderHelp =
     "                         by side, their errors on the reflector, and the solver's\n"
     "                         iteration counts, with the metrics under each\n"
     "%s"
+    "  --edges refine|clip|vertices\n"
+    "                         exact: between the vertices, triangles cut where their\n"
+    "                         reflection ends and edges split where it curves (refine,\n"
+    "                         default), cut only (clip), or the paper's (vertices)\n"
     "  --envmap-size N        envmap: cube face size, 8..4096 (default 256)\n"
     "  --parallax             envmap: box-projected (parallax-corrected) lookup\n"
     "  --bounces N            embree: mirror bounces followed per path, 0..16 (default 1)\n"
@@ -63,7 +67,7 @@ int runRender(const std::vector<std::string>& argv) {
   std::vector<std::string> valueOptions = sceneOptionNames();
   for (const std::string& name : outputOptionNames()) valueOptions.push_back(name);
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
-  for (const char* name : {"--size", "--method", "--envmap-size", "--bounces", "--threads", "--device"})
+  for (const char* name : {"--size", "--method", "--edges", "--envmap-size", "--bounces", "--threads", "--device"})
     valueOptions.push_back(name);
   const Arguments args(argv, valueOptions, {"--compare", "--parallax", "--cpu", "--validate", "--help"});
   if (args.has("--help")) {
@@ -87,6 +91,10 @@ int runRender(const std::vector<std::string>& argv) {
   options.width = size.x;
   options.height = size.y;
   options.solver = solverOptionsFromArguments(args);
+  const std::string edges = args.choice("--edges", {"refine", "clip", "vertices"}).value_or("refine");
+  options.edges = edges == "refine" ? SPECULAR_EDGES_CLIP_AND_REFINE
+                  : edges == "clip" ? SPECULAR_EDGES_CLIP
+                                    : SPECULAR_EDGES_VERTICES;
   options.envMap.faceSize = uint32_t(args.integer("--envmap-size", 8, 4096).value_or(options.envMap.faceSize));
   options.envMap.parallaxCorrected = args.has("--parallax");
   args.integer("--bounces", 0, 16);

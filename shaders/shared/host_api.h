@@ -30,7 +30,11 @@ struct HostInstance {
   uint index16;         // 1: UINT16 indices, two per word, low half first
   uint triangleCount;
   uint compactedFirst;  // first index of its range in a compacted index buffer
+  uint edgeFirst;       // first HostEdgeVertex of its range (shared/host_edges.h)
+  uint edgeCapacity;    // HostEdgeVertex slots in that range (a multiple of 3)
   uint unused0;
+  uint unused1;
+  uint unused2;
 };
 
 // Push constant of the draws (112 bytes).

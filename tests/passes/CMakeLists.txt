@@ -4,6 +4,7 @@ specular_add_test(specular_passes_tests
   SOURCES
     gpu_passes_test.cpp
     image_diff_test.cpp
+    edges_test.cpp
     pass_guard_test.cpp
     passes_unit_test.cpp
     passes_scenes.cpp

@@ -113,7 +113,56 @@ struct HornedSphere {
   }
 };
 
+// A regular icosahedron with circumradius `radius`, flat shaded (a vertex
+// per face corner, the face's normal).
+Mesh makeIcosahedron(float radius) {
+  const float g = (1.0f + std::sqrt(5.0f)) / 2.0f;
+  const glm::vec3 corners[12] = {{-1, g, 0}, {1, g, 0},  {-1, -g, 0}, {1, -g, 0},
+                                 {0, -1, g}, {0, 1, g},  {0, -1, -g}, {0, 1, -g},
+                                 {g, 0, -1}, {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
+  const uint32_t faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                 {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                 {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                 {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  Mesh mesh;
+  mesh.name = "icosahedron";
+  for (const auto& face : faces) {
+    const glm::vec3 a = radius * glm::normalize(corners[face[0]]);
+    const glm::vec3 b = radius * glm::normalize(corners[face[1]]);
+    const glm::vec3 c = radius * glm::normalize(corners[face[2]]);
+    const glm::vec3 normal = glm::normalize(glm::cross(b - a, c - a));
+    for (const glm::vec3& p : {a, b, c}) {
+      mesh.indices.push_back(uint32_t(mesh.vertices.size()));
+      mesh.vertices.push_back({p, normal, glm::vec2(0.0f)});
+    }
+  }
+  return mesh;
+}
+
 }  // namespace
+
+TestScene coarseContactScene() {
+  TestScene t{"coarse_contact", baseScene(), {}, {}};
+  Scene& s = t.scene;
+  const glm::vec3 center(0.0f, 1.5f, 0.0f);
+  Instance& mirror = addMeshInstance(s, "mirror sphere", scene::makeUvSphere(1.0f, 96, 48),
+                                     mirrorMaterial(s), at(center));
+  mirror.reflector = scene::Reflector{scene::ReflectorShape::Sphere, center};
+  // Each pushed 5 cm into the sphere along the direction to its centre.
+  const glm::vec3 boxDirection = glm::normalize(glm::vec3(-0.75f, -0.1f, 0.65f));
+  const float boxHalf = 0.35f;
+  addMeshInstance(s, "coarse box", scene::makeBox(glm::vec3(boxHalf)),
+                  addMaterial(s, {0.85f, 0.15f, 0.1f}, 0.0f, 0.6f),
+                  at(center + boxDirection * (1.0f + boxHalf - 0.05f)));
+  const glm::vec3 icoDirection = glm::normalize(glm::vec3(0.7f, -0.2f, 0.7f));
+  const float icoRadius = 0.4f;
+  addMeshInstance(s, "coarse icosahedron", makeIcosahedron(icoRadius),
+                  addMaterial(s, {0.15f, 0.7f, 0.2f}, 0.0f, 0.6f),
+                  at(center + icoDirection * (1.0f + icoRadius * 0.8f)));
+  t.camera = lookAt(center + glm::vec3(0.0f, 0.8f, 4.4f), center);
+  useDefaultSetups(t);
+  return t;
+}
 
 TestScene contactScene() {
   TestScene t{"contact", baseScene(), {}, {}};

@@ -19,6 +19,11 @@ struct TestScene {
 
 // A small sphere touching a mirror sphere (contact; paper figure 1).
 TestScene contactScene();
+// Coarse objects touching a mirror sphere: a 12-triangle box and a
+// 20-triangle icosahedron, each with a corner inside the sphere, whose
+// reflections end inside their triangles (at the contact and at the mirror's
+// contour seen from the eye).
+TestScene coarseContactScene();
 // A kettle-like ellipsoid mirror resting on the floor with a box, a sphere and
 // a torus a few centimetres from its surface (paper figure 8).
 TestScene closeObjectsScene();
