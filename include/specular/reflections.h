@@ -617,6 +617,25 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
  * it right after specularRecordFrame, in the same command buffer. The copy
  * is 32 bytes times the frame's world-vertex count, and nothing when
  * that reflector was off screen (`bytesWritten` 0). For tests and tools. */
+/* What the edge pass (SpecularEdges) did for one reflector in a frame
+ * (added in version 0.3), over all instances. */
+typedef struct SpecularEdgeStats {
+  uint32_t trianglesListed;  /* straddling the end of the reflection, or with a reflected
+                                edge long enough to be tested for refinement */
+  uint32_t trianglesRefined; /* of those, with an edge split */
+  uint32_t trianglesClipped; /* of those, cut where their reflection ends */
+  uint32_t extraTriangles;   /* the pieces drawn for the listed triangles */
+} SpecularEdgeStats;
+
+/* Records a copy of reflector `reflectorIndex`'s SpecularEdgeStats of the
+ * slot's last recorded frame (16 bytes, written on the GPU) into `dst` at
+ * `dstOffset`, as specularCmdCopySolverResults does; nothing when that
+ * reflector was off screen or the edges are SPECULAR_EDGES_VERTICES
+ * (`bytesWritten` 0). For tests and tools. */
+SpecularResult specularCmdCopyEdgeStats(SpecularContext context, VkCommandBuffer commandBuffer,
+                                        uint32_t frameSlot, uint32_t reflectorIndex, VkBuffer dst,
+                                        VkDeviceSize dstOffset, VkDeviceSize* bytesWritten);
+
 SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
                                             uint32_t frameSlot, uint32_t reflectorIndex,
                                             VkBuffer dst, VkDeviceSize dstOffset,

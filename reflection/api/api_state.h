@@ -58,6 +58,7 @@ struct SlotReflector {
   gpu::Buffer edgeParams;    // HostEdgeParams (Upload)
   gpu::Buffer edgeWork;      // uint32 per triangle of every instance: those the edge pass works on
   gpu::Buffer edgeDispatch;  // uvec4 per instance: VkDispatchIndirectCommand and the count
+  gpu::Buffer edgeStats;     // SpecularEdgeStats of the last frame
 };
 
 struct FrameSlot {

@@ -28,11 +28,11 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr uint32_t kLocalSize = SPEC_HOST_LOCAL_SIZE;
 // Steps of the bisection for the end of a reflection on an edge: 2^-10 of
 // the edge, under a pixel for edges of up to a thousand pixels.
-constexpr uint32_t kBisections = 10;
+constexpr uint32_t kBisections = 6;
 // A reflected edge shorter than this many refinePixels is not tested: an arc
 // whose chord is c px misses it by about c * angle / 8, so at 4 times the
 // allowed miss the arc would have to turn by 2 radians.
-constexpr float kMinChordInRefinePixels = 4.0f;
+constexpr float kMinChordInRefinePixels = 8.0f;
 
 // The compute pipeline for one reflector kind and mirror side, made on first use.
 VkPipeline computePipeline(SpecularContext_T& c, uint32_t kind, uint32_t side) {
@@ -123,7 +123,8 @@ void createEdgeLayouts(SpecularContext_T& c) {
       {SPEC_EDGE_INSTANCES, kStorage, kCompute}, {SPEC_EDGE_COMPACTED, kStorage, kCompute},
       {SPEC_EDGE_COMMANDS, kStorage, kCompute},  {SPEC_EDGE_VERTICES, kStorage, kCompute},
       {SPEC_EDGE_DRAWS, kStorage, kCompute},     {SPEC_EDGE_PARAMS, kStorage, kCompute},
-      {SPEC_EDGE_WORK, kStorage, kCompute},      {SPEC_EDGE_DISPATCH, kStorage, kCompute}};
+      {SPEC_EDGE_WORK, kStorage, kCompute},      {SPEC_EDGE_DISPATCH, kStorage, kCompute},
+      {SPEC_EDGE_STATS, kStorage, kCompute}};
   e.set = gpu::createDescriptorSetLayout(device, bindings, cb);
   const gpu::DescriptorBinding cube{SPEC_EDGE_CUBE, kSampled, kCompute};
   e.cubeSet = gpu::createDescriptorSetLayout(device, {&cube, 1}, cb);
@@ -196,6 +197,7 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
         .buffer(SPEC_EDGE_PARAMS, kStorage, buffers.edgeParams.buffer)
         .buffer(SPEC_EDGE_WORK, kStorage, buffers.edgeWork.buffer)
         .buffer(SPEC_EDGE_DISPATCH, kStorage, buffers.edgeDispatch.buffer)
+        .buffer(SPEC_EDGE_STATS, kStorage, buffers.edgeStats.buffer)
         .update(device);
     if (x.cubeMap) {
       s.cube = gpu::allocateDescriptorSet(device, slot.pool, e.cubeSet);
@@ -225,6 +227,7 @@ void recordEdgeDrawReset(VkCommandBuffer cmd, const SpecularContext_T& c, const 
   const VkBufferCopy dispatches{0, 0, instances * sizeof(glm::uvec4)};
   vkCmdCopyBuffer(cmd, slot.initialEdgeDispatch.buffer,
                   slot.reflectors[reflector].edgeDispatch.buffer, 1, &dispatches);
+  vkCmdFillBuffer(cmd, slot.reflectors[reflector].edgeStats.buffer, 0, sizeof(SpecularEdgeStats), 0);
 }
 
 void recordEdgePass(VkCommandBuffer cmd, const SpecularContext_T& c, const FramePlan& plan,

@@ -163,19 +163,21 @@ class Recorder {
       vkCmdCopyBuffer(cmd_, slot_.initialCommands.buffer, slot_.reflectors[r].commands.buffer, 1, &copy);
       if (!edges_.empty()) recordEdgeDrawReset(cmd_, c_, plan_, r);
     }
-    gpu::memoryBarrier(cmd_, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute,
-                       kStorageRead | kStorageWrite);
+    // Copies and the edge statistics' fill.
+    gpu::memoryBarrier(cmd_, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       kCompute, kStorageRead | kStorageWrite);
     if (!edges_.empty()) {
       for (uint32_t r = 0; r < plan_.reflectors.size(); ++r)
         if (plan_.reflectors[r].onScreen) recordEdgePass(cmd_, c_, plan_, r, edges_[r]);
     } else {
       compactVertices();
     }
+    // The edge statistics for specularCmdCopyEdgeStats too.
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
                        VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
-                           VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                           VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                        VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT |
-                           kStorageRead);
+                           kStorageRead | VK_ACCESS_2_TRANSFER_READ_BIT);
   }
 
   void compactVertices() {
@@ -343,6 +345,22 @@ void writeMemoryStats(const SpecularContext_T& c, SpecularFrameStats& stats) {
   stats.memoryUsedBytes = memory.usedBytes;
 }
 
+// The slot of a copy's arguments, checked: a recorded frame with that reflector.
+const FrameSlot& recordedSlot(const SpecularContext_T& c, VkCommandBuffer commandBuffer, VkBuffer dst,
+                              uint32_t frameSlot, uint32_t reflectorIndex) {
+  if (!commandBuffer || !dst) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer and dst must be set");
+  if (frameSlot >= c.slots.size())
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "frameSlot " + std::to_string(frameSlot) + " is out of range");
+  const FrameSlot& slot = c.slots[frameSlot];
+  if (!slot.recorded) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "no frame was recorded in this slot");
+  if (reflectorIndex >= slot.onScreen.size())
+    apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "reflectorIndex " + std::to_string(reflectorIndex) +
+                                                 " is out of range (" +
+                                                 std::to_string(slot.onScreen.size()) +
+                                                 " reflectors in the slot's frame)");
+  return slot;
+}
+
 // The slot's previous frame has finished: what waited for it goes now.
 void beginSlot(SpecularContext_T& c, uint32_t slotIndex) {
   const uint32_t bit = 1u << slotIndex;
@@ -396,6 +414,20 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
   });
 }
 
+SpecularResult specularCmdCopyEdgeStats(SpecularContext context, VkCommandBuffer commandBuffer,
+                                        uint32_t frameSlot, uint32_t reflectorIndex, VkBuffer dst,
+                                        VkDeviceSize dstOffset, VkDeviceSize* bytesWritten) {
+  if (bytesWritten) *bytesWritten = 0;
+  if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
+  return guarded(context->desc.log, context->desc.logUserData, "specularCmdCopyEdgeStats", [&] {
+    const FrameSlot& slot = recordedSlot(*context, commandBuffer, dst, frameSlot, reflectorIndex);
+    if (!slot.onScreen[reflectorIndex] || context->edges.mode == SPECULAR_EDGES_VERTICES) return;
+    const VkBufferCopy copy{0, dstOffset, sizeof(SpecularEdgeStats)};
+    vkCmdCopyBuffer(commandBuffer, slot.reflectors[reflectorIndex].edgeStats.buffer, dst, 1, &copy);
+    if (bytesWritten) *bytesWritten = sizeof(SpecularEdgeStats);
+  });
+}
+
 SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
                                             uint32_t frameSlot, uint32_t reflectorIndex,
                                             VkBuffer dst, VkDeviceSize dstOffset,
@@ -403,16 +435,7 @@ SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBu
   if (bytesWritten) *bytesWritten = 0;
   if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
   return guarded(context->desc.log, context->desc.logUserData, "specularCmdCopySolverResults", [&] {
-    if (!commandBuffer || !dst) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer and dst must be set");
-    if (frameSlot >= context->slots.size())
-      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "frameSlot " + std::to_string(frameSlot) + " is out of range");
-    const FrameSlot& slot = context->slots[frameSlot];
-    if (!slot.recorded) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "no frame was recorded in this slot");
-    if (reflectorIndex >= slot.onScreen.size())
-      apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "reflectorIndex " + std::to_string(reflectorIndex) +
-                                                   " is out of range (" +
-                                                   std::to_string(slot.onScreen.size()) +
-                                                   " reflectors in the slot's frame)");
+    const FrameSlot& slot = recordedSlot(*context, commandBuffer, dst, frameSlot, reflectorIndex);
     if (!slot.onScreen[reflectorIndex] || slot.worldVertexCount == 0) return;
     const VkDeviceSize bytes = VkDeviceSize(slot.worldVertexCount) * sizeof(spec::gpu_shared::SolverResult);
     const VkBufferCopy copy{0, dstOffset, bytes};

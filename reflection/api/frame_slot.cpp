@@ -50,7 +50,7 @@ void destroyImages(VkDevice device, FrameSlot& slot) {
 void destroyReflector(VkDevice device, SlotReflector& r) {
   gpu::Buffer* buffers[] = {&r.local,        &r.results,   &r.commands,  &r.compacted,
                             &r.edgeVertices, &r.edgeDraws, &r.edgeParams, &r.edgeWork,
-                            &r.edgeDispatch};
+                            &r.edgeDispatch, &r.edgeStats};
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
 }
@@ -145,6 +145,8 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
     ensureBuffer(ctx, r.edgeDispatch, VkDeviceSize(needs.instances) * sizeof(glm::uvec4),
                  kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice,
                  reflector + "edge dispatches");
+    ensureBuffer(ctx, r.edgeStats, sizeof(SpecularEdgeStats), kStorage, kDevice,
+                 reflector + "edge statistics");
   }
 
   // Per reflector: a compute set, a draw set, a solver set and the edge pass's
@@ -159,7 +161,7 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
     const uint32_t sets = 6 * slot.poolReflectors + slot.poolMeshes + slot.poolTextures;
     const VkDescriptorPoolSize sizes[] = {
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-         (5 + 5 + 2 + 10 + 1) * slot.poolReflectors + 4 * slot.poolMeshes},
+         (5 + 5 + 2 + 11 + 1) * slot.poolReflectors + 4 * slot.poolMeshes},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
          (4 + 1 + 1) * slot.poolReflectors + slot.poolTextures}};
     slot.pool = gpu::createDescriptorPool(device, sets, sizes, ctx.allocationCallbacks);

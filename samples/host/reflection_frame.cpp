@@ -1,6 +1,7 @@
 #include "samples/host/reflection_frame.h"
 
 #include <chrono>
+#include <cstring>
 #include <exception>
 
 #include "engine/base/error.h"
@@ -47,6 +48,11 @@ image::Mask reflectorMask(const scene::Scene& scene, const std::vector<uint32_t>
 
 namespace {
 
+// Where a reflector's readback holds its edge statistics: after its results.
+VkDeviceSize edgeStatsOffset(const ReflectionRenderer& r) {
+  return std::max<VkDeviceSize>(1, r.worldVertices) * sizeof(gpu_shared::SolverResult);
+}
+
 // The exact method through the public API, as render_host.h hosts it: the
 // module's context on this device, the solver settings, the reflectors.
 void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer& r,
@@ -68,8 +74,8 @@ void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer
   if (options.keepSolverResults)
     for (size_t i = 0; i < r.exact.reflectors.size(); ++i)
       r.solverResults.push_back(gpu::createBuffer(
-          ctx, std::max<size_t>(1, r.worldVertices) * sizeof(gpu_shared::SolverResult),
-          VK_BUFFER_USAGE_TRANSFER_DST_BIT, gpu::MemoryDomain::Readback));
+          ctx, edgeStatsOffset(r) + sizeof(SpecularEdgeStats), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+          gpu::MemoryDomain::Readback));
   if (ctx.timestampValidBits != 0) {
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -107,7 +113,15 @@ void recordExact(VkCommandBuffer cmd, ReflectionRenderer& r, const scene::Camera
         r.exact.context, cmd, 0, i, r.solverResults[i].buffer, 0, &written[i]);
     if (result != SPECULAR_SUCCESS)
       fail("specularCmdCopySolverResults", specularResultName(result));
-    gpu::bufferBarrier(cmd, r.solverResults[i].buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
+    // Zero unless the module writes them (an off-screen reflector, the paper's edges).
+    vkCmdFillBuffer(cmd, r.solverResults[i].buffer, edgeStatsOffset(r), sizeof(SpecularEdgeStats), 0);
+    gpu::bufferBarrier(cmd, r.solverResults[i].buffer, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    const SpecularResult stats = specularCmdCopyEdgeStats(
+        r.exact.context, cmd, 0, i, r.solverResults[i].buffer, edgeStatsOffset(r), nullptr);
+    if (stats != SPECULAR_SUCCESS) fail("specularCmdCopyEdgeStats", specularResultName(stats));
+    gpu::bufferBarrier(cmd, r.solverResults[i].buffer, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                        VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                        VK_ACCESS_2_HOST_READ_BIT);
   }
@@ -194,6 +208,8 @@ ReflectionFrame renderReflectionFrame(const gpu::Context& ctx, VkCommandPool poo
       gpu::invalidateBuffer(ctx.device, r.solverResults[i]);
       const auto* data = static_cast<const gpu_shared::SolverResult*>(r.solverResults[i].mapped);
       solve.results.assign(data, data + written[i] / sizeof(gpu_shared::SolverResult));
+      std::memcpy(&solve.edges, static_cast<const char*>(r.solverResults[i].mapped) + edgeStatsOffset(r),
+                    sizeof(solve.edges));
     }
   }
   return frame;

@@ -63,6 +63,7 @@ struct ReflectorSolve {
   uint32_t instance = 0;  // the reflector
   bool onScreen = false;
   std::vector<gpu_shared::SolverResult> results;  // per world vertex (empty off screen)
+  SpecularEdgeStats edges{};  // what the edge pass did (zero off screen or with the paper's edges)
 };
 
 struct ReflectionFrame {

@@ -19,6 +19,13 @@ RenderOutput renderRaster(GpuSession& gpu, const scene::Scene& scene, const scen
   std::printf("gpu total %-23s %9.3f ms\n", "", totalMs);
   if (frame.cpuMilliseconds > 0.0) std::printf("cpu prepare %-21s %9.3f ms\n", "", frame.cpuMilliseconds);
   std::printf("frame wall time %-17s %9.3f ms\n", "", frame.wallMilliseconds);
+  for (const reflection::ReflectorSolve& solve : frame.solves) {
+    const SpecularEdgeStats& e = solve.edges;
+    if (e.trianglesListed > 0)
+      std::printf("edge pass (instance %u): %u triangles listed, %u refined, %u clipped, %u pieces drawn\n",
+                  solve.instance, e.trianglesListed, e.trianglesRefined, e.trianglesClipped,
+                  e.extraTriangles);
+  }
   return {std::move(frame.image), std::move(frame.instanceIds), std::move(frame.solves)};
 }
 

@@ -59,58 +59,49 @@ struct Piece {
 };
 
 const uint kKnown = 0x100u;
-const uint kStack = 16u;
+const uint kStack = 8u;
 const uint kMaxPieces = 96u;  // pieces handled per source triangle, a bound on the work
 
-Corner solved(vec3 x, vec3 barycentric) {
-  SolverParams p = edge.solver;
-  // The robust solver whatever the vertices used: one pipeline per reflector kind.
-  p.kinds.xyz = uvec3(SPEC_SOLVER_ROBUST, kReflectorKind, kMirrorSide);
-  SolverResult r = solveVertex(p, x);
-  Corner c;
-  c.x = x;
-  c.barycentric = barycentric;
-  c.pointLength = vec4((edge.localToWorld * vec4(r.pointLength.xyz, 1.0)).xyz,
-                       r.pointLength.w * edge.lengthScale);
-  c.status = r.status;
-  return c;
+// The direction about O of a corner's reflection, in the solve's space.
+vec3 reflectionDirection(Corner c) {
+  vec3 local = (edge.worldToLocal * vec4(c.pointLength.xyz, 1.0)).xyz;
+  return safeNormalize(local - vec3(edge.solver.origin));
 }
 
-// A point between two that reflect, solved warm from the mean of their
-// reflections' directions about O (the solver's own start can fall on
-// another reflection of a non-convex mirror), classified as solveVertex does
-// (shared/solver.h) but for the concave middle zone.
-Corner solvedBetween(vec3 x, vec3 barycentric, Corner a, Corner b) {
+// The point x of the source triangle solved warm from `start` (a direction
+// about O near its reflection: the solver's own start can fall on another
+// reflection of a non-convex mirror), classified as solveVertex does
+// (shared/solver.h) but for the concave middle zone. The only solve of the
+// pass: each call site inlines the whole solver.
+Corner solvedFrom(vec3 x, vec3 barycentric, vec3 start) {
   SolverParams p = edge.solver;
   p.kinds.xyz = uvec3(SPEC_SOLVER_ROBUST, kReflectorKind, kMirrorSide);
   vec3 origin = vec3(p.origin);
-  vec3 startA = (edge.worldToLocal * vec4(a.pointLength.xyz, 1.0)).xyz - origin;
-  vec3 startB = (edge.worldToLocal * vec4(b.pointLength.xyz, 1.0)).xyz - origin;
-  vec3 start = safeNormalize(safeNormalize(startA) + safeNormalize(startB));
-  if (!solvablePoint(x) || dot(start, start) == 0.0) return solved(x, barycentric);
   p.eye = vec4(vec3(p.eye) - origin, p.eye.w);
   p.origin = vec4(vec3(0.0), p.origin.w);
   p.shape = vec4(vec3(p.shape) - origin, p.shape.w);
   vec3 vertex = x - origin;
   float vertexDistance = length(vertex);
   vec3 towardsVertex = vertexDistance > 0.0 ? vertex / vertexDistance : start;
+  if (dot(start, start) == 0.0) start = towardsVertex;
   SurfaceSample atVertex = evaluateSurface(p, towardsVertex);
   float height = abs(vertexDistance - atVertex.radius);
-  Corner c;
-  c.x = x;
-  c.barycentric = barycentric;
-  if (!onReflectingSide(p, vertexDistance, atVertex.radius) && height > SPEC_SOLVER_TOUCHING * atVertex.radius) {
-    c.pointLength = a.pointLength;
-    c.status = SPEC_SOLVER_INSIDE;
-    return c;
-  }
   float eyeDistance = length(vec3(p.eye));
   float eyeHeight = abs(eyeDistance - evaluateSurface(p, vec3(p.eye) / eyeDistance).radius);
   SolveState state = solveRobust(p, vertex, start, max(min(height, eyeHeight) / atVertex.radius, 1.0e-6));
   PathSample s = state.best;
   float slack = p.origin.w * length(vec3(p.eye) - s.point) / (p.eye.w * s.radius);
+  Corner c;
+  c.x = x;
+  c.barycentric = barycentric;
   c.status = state.converged && isFinite3(s.point) ? SPEC_SOLVER_CONVERGED : SPEC_SOLVER_MAX_ITERATIONS;
   if (s.facing < -slack || clipExcess(p, s.point) > slack * s.radius) c.status = SPEC_SOLVER_NO_REFLECTION;
+  if (height <= SPEC_SOLVER_TOUCHING * atVertex.radius) {
+    s.point = atVertex.radius * towardsVertex;  // V touches the mirror: its own reflection
+    c.status = SPEC_SOLVER_CONVERGED;
+  } else if (!onReflectingSide(p, vertexDistance, atVertex.radius)) {
+    c.status = SPEC_SOLVER_INSIDE;
+  }
   c.pointLength = vec4((edge.localToWorld * vec4(s.point + origin, 1.0)).xyz,
                        length(vertex - s.point) * edge.lengthScale);
   return c;
@@ -126,24 +117,30 @@ bool splitEdge(Corner a, Corner b, uint depth, out Corner m) {
   vec2 pb = pixel(b.pointLength.xyz);
   if (!testedChord(pa, pb)) return false;
   // a.x + b.x is b.x + a.x in float: both triangles beside the edge get the same point.
-  m = solvedBetween(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric), a, b);
-  if (ends(m.status)) return true;
+  m = solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
+                 safeNormalize(reflectionDirection(a) + reflectionDirection(b)));
+  // On a mesh reflector (star-shaped, not convex: a teapot's neck) a
+  // midpoint without a reflection between two with one is a fold, where the
+  // reflection goes on at another point, not its end: keep the chord there.
+  if (ends(m.status)) return kReflectorKind != SPEC_REFLECTOR_CUBE_MAP;
   if (!reflects(m.status)) return false;  // not solved there: keep the chord
-  // A miss beyond half the chord is a jump to another reflection (a fold of
-  // a non-convex mirror), which halving would only stretch: keep the chord.
+  // A miss beyond a quarter of the chord is a jump to another reflection (a
+  // fold), which halving would only stretch: keep the chord.
   float miss = distance(pixel(m.pointLength.xyz), 0.5 * (pa + pb));
-  return miss > edge.refinePixels && miss < 0.5 * distance(pa, pb);
+  return miss > edge.refinePixels && miss < 0.25 * distance(pa, pb);
 }
 
 // Where the reflection ends on the edge from `inside` (reflects) to `outside`
-// (does not): the last point found to reflect.
+// (does not): the last point found to reflect, each probe solved warm from
+// the last that reflected (the same steps from both triangles beside the edge).
 Corner boundary(Corner inside, Corner outside) {
   Corner best = inside;
   float lo = 0.0, hi = 1.0;
-  for (uint i = 0u; i < edge.bisections; ++i) {
+  [[dont_unroll]] for (uint i = 0u; i < edge.bisections; ++i) {
     float t = 0.5 * (lo + hi);
-    Corner c = solved(inside.x + t * (outside.x - inside.x),
-                      inside.barycentric + t * (outside.barycentric - inside.barycentric));
+    Corner c = solvedFrom(inside.x + t * (outside.x - inside.x),
+                          inside.barycentric + t * (outside.barycentric - inside.barycentric),
+                          reflectionDirection(best));
     if (reflects(c.status)) {
       lo = t;
       best = c;
@@ -159,10 +156,15 @@ uint gCommand;
 HostInstance gInstance;
 Piece gStack[kStack];
 uint gTop;
+bool gWhole;    // the piece on the stack is the source triangle, its corners all reflecting
+uint gIndex[3]; // the source triangle's index values
+uint gEmitted;  // extra triangles written for this source triangle
+bool gRefined;  // an edge of it was split
 
 void emit(Piece t) {
   uint at = atomicAdd(edgeDraws[gCommand].vertexCount, 3u);
   if (at + 3u > gInstance.edgeCapacity) return;  // over the instance's slots: drawn as degenerate
+  ++gEmitted;
   for (uint k = 0u; k < 3u; ++k) {
     HostEdgeVertex v;
     v.pointLength = t.c[k].pointLength;
@@ -201,14 +203,24 @@ void refine(Piece t) {
   Corner m[3];
   bool split[3];
   uint n = 0u;
-  for (uint k = 0u; k < 3u; ++k) {
+  // Not unrolled, nor are the other loops around a solve: each copy would
+  // inline the solver again (the compile time grows with every copy).
+  [[dont_unroll]] for (uint k = 0u; k < 3u; ++k) {
     split[k] = splitEdge(t.c[k], t.c[(k + 1u) % 3u], t.depth[k], m[k]);
     n += split[k] ? 1u : 0u;
   }
+  if (n == 0u && gWhole) {
+    // The source triangle itself, whole and straight: the compacted list.
+    uint slot = atomicAdd(commands[gCommand].indexCount, 3u);
+    for (uint k = 0u; k < 3u; ++k) compacted[gInstance.compactedFirst + slot + k] = gIndex[k];
+    return;
+  }
+  gWhole = false;
   if (n == 0u) {
     emit(t);
     return;
   }
+  gRefined = true;
   uint inner = 1u;  // a new edge inside the piece: one halving deeper than the deepest split
   for (uint k = 0u; k < 3u; ++k)
     if (split[k]) inner = max(inner, halfDepth(t.depth[k]));
@@ -248,21 +260,18 @@ void clip(Piece t) {
   for (uint k = 0u; k < 3u; ++k)
     if (reflects(t.c[k].status) != reflects(t.c[(k + 1u) % 3u].status))
       inner = max(inner, halfDepth(t.depth[k]));
-  for (uint k = 0u; k < 3u; ++k) {
+  [[dont_unroll]] for (uint k = 0u; k < 3u; ++k) {
     Corner a = t.c[k], b = t.c[(k + 1u) % 3u];
     uint d = t.depth[k] & 0xFFu;  // a piece of the edge: its test is new
-    if (reflects(a.status)) {
+    bool fromA = reflects(a.status);
+    if (fromA) {
       polygon[n] = a;
       depth[n] = reflects(b.status) ? t.depth[k] : d;
       ++n;
-      if (!reflects(b.status)) {
-        polygon[n] = boundary(a, b);
-        depth[n] = inner;  // the cut, to the next crossing
-        ++n;
-      }
-    } else if (reflects(b.status)) {
-      polygon[n] = boundary(b, a);
-      depth[n] = d;
+    }
+    if (fromA != reflects(b.status)) {
+      polygon[n] = boundary(fromA ? a : b, fromA ? b : a);
+      depth[n] = fromA ? inner : d;  // from a: the cut to the next crossing follows
       ++n;
     }
   }
@@ -279,14 +288,14 @@ void main() {
   gCommand = push.command;
   if (gl_GlobalInvocationID.x >= dispatches[gCommand].w) return;
   gTriangle = work[gInstance.compactedFirst / 3u + gl_GlobalInvocationID.x];
-  uint v[3];
   Piece t;
   uint good = 0u, ended = 0u;
   uint base = gInstance.resultBase - gInstance.firstVertex;  // world vertex of an index value
   for (uint k = 0u; k < 3u; ++k) {
-    v[k] = hostIndex(gInstance, 3u * gTriangle + k);
-    SolverResult r = results[base + v[k]];
-    t.c[k].x = local[base + v[k]].xyz;
+    uint v = hostIndex(gInstance, 3u * gTriangle + k);
+    gIndex[k] = v;
+    SolverResult r = results[base + v];
+    t.c[k].x = local[base + v].xyz;
     t.c[k].barycentric = vec3(k == 0u ? 1.0 : 0.0, k == 1u ? 1.0 : 0.0, k == 2u ? 1.0 : 0.0);
     t.c[k].pointLength = r.pointLength;
     t.c[k].status = r.status;
@@ -296,22 +305,10 @@ void main() {
   }
   if (good == 0u || good + ended < 3u) return;  // no reflection, or one not solved: dropped
 
-  if (good == 3u) {
-    // Whole and straight unless an edge is split: the compacted list, as before.
-    // Edges tested and left whole are marked, so the refinement below tests them no more.
-    Corner m;
-    bool split = false;
-    for (uint k = 0u; k < 3u && !split; ++k) {
-      split = splitEdge(t.c[k], t.c[(k + 1u) % 3u], 0u, m);
-      if (!split) t.depth[k] = kKnown;
-    }
-    if (!split) {
-      uint slot = atomicAdd(commands[gCommand].indexCount, 3u);
-      for (uint k = 0u; k < 3u; ++k) compacted[gInstance.compactedFirst + slot + k] = v[k];
-      return;
-    }
-  }
+  gWhole = good == 3u;
   gTop = 0u;
+  gEmitted = 0u;
+  gRefined = false;
   pushPiece(t);
   for (uint handled = 0u; gTop > 0u; ++handled) {
     --gTop;
@@ -327,4 +324,7 @@ void main() {
       emit(p);
     }
   }
+  if (gRefined) atomicAdd(stats.y, 1u);
+  if (good < 3u) atomicAdd(stats.z, 1u);
+  atomicAdd(stats.w, gEmitted);
 }

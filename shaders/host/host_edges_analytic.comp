@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // The edge pass (host_edges.glsl) for a closed-form reflector (sphere or
 // ellipsoid, solved in world space).
 #define SPEC_REFLECTOR_PARAM

@@ -42,6 +42,7 @@ void main() {
     for (uint k = 0u; k < 3u; ++k) compacted[instance.compactedFirst + slot + k] = v[k];
     return;
   }
+  atomicAdd(stats.x, 1u);
   uint n = atomicAdd(dispatches[push.command].w, 1u);
   if (n % SPEC_HOST_LOCAL_SIZE == 0u) atomicAdd(dispatches[push.command].x, 1u);
   work[instance.compactedFirst / 3u + n] = triangle;

@@ -26,6 +26,8 @@ layout(std430, set = 1, binding = SPEC_EDGE_COMMANDS) buffer Commands {
 };
 layout(std430, set = 1, binding = SPEC_EDGE_PARAMS) readonly buffer Params { HostEdgeParams edge; };
 layout(std430, set = 1, binding = SPEC_EDGE_DISPATCH) buffer Dispatches { uvec4 dispatches[]; };
+// SpecularEdgeStats: triangles listed, refined and clipped, extra triangles.
+layout(std430, set = 1, binding = SPEC_EDGE_STATS) buffer Stats { uvec4 stats; };
 
 bool reflects(uint status) { return status == SPEC_SOLVER_CONVERGED; }
 // Statuses past which the reflection ends (the mirror's contour or its clip

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // The edge pass (host_edges.glsl) for a mesh reflector, solved in its own
 // space through the cube map of (r, grad r).
 #include "shared/host_edges.h"

@@ -53,6 +53,7 @@ SPEC_SHARED_END
 #define SPEC_EDGE_PARAMS 7       // HostEdgeParams
 #define SPEC_EDGE_WORK 8         // uint[]: per instance, its triangles for the edge pass
 #define SPEC_EDGE_DISPATCH 9     // uvec4[] per instance: VkDispatchIndirectCommand, then the count
+#define SPEC_EDGE_STATS 10       // uvec4: SpecularEdgeStats of the frame (all instances)
 // Set 2 of the edge pass (mesh reflectors only): the reflector's cube map.
 #define SPEC_EDGE_CUBE 0
 // Set 3 of the extra draw: the extra vertices.

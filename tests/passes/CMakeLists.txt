@@ -20,3 +20,8 @@ target_compile_definitions(specular_passes_tests PRIVATE
 # Not a test: median frame time of each method on the built-in scene.
 add_executable(specular_passes_timing frame_timing.cpp)
 target_link_libraries(specular_passes_timing PRIVATE specular_reflection_frame specular_scene)
+
+# Not a test: the edge-pass figures' images for an outside metric.
+add_executable(specular_passes_images scene_images.cpp passes_scenes.cpp)
+target_include_directories(specular_passes_images PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(specular_passes_images PRIVATE specular_reflection_frame specular_reference specular_scene)

@@ -100,5 +100,32 @@ TEST_F(EdgesTest, CoarseObjectsTouchingAMirrorLoseNoReflectedTriangles) {
   }
 }
 
+// The coarse objects' reflected edges are arcs on the sphere, drawn as straight
+// chords between their reflected ends unless they are split.
+TEST_F(EdgesTest, CurvedReflectionsOfLongEdgesAreRefined) {
+  const TestScene t = coarseContactScene();
+  const reference::ReferenceResult expected = reference(t);
+  const reflection::ReflectionFrame chords = exact(t, SPECULAR_EDGES_CLIP);
+  const reflection::ReflectionFrame refined = exact(t, SPECULAR_EDGES_CLIP_AND_REFINE);
+  const Measured before = measure(t, chords, expected);
+  const Measured after = measure(t, refined, expected);
+  std::printf("coarse contact, %ux%u: chords MAE %.5f, %llu pixels wrong; refined MAE %.5f, %llu\n",
+              kSize, kSize, before.meanError, (unsigned long long)before.missing, after.meanError,
+              (unsigned long long)after.missing);
+  // Measured on lavapipe at 160x160 (2026-12-15): chords MAE 0.00474 with 27
+  // pixels wrong, refined 0.00237 with 3 (the reflected silhouettes of the
+  // box and the icosahedron follow their arcs). Bounds about 1.5x the refined
+  // measurement, for the +-1 px differences along edges between lavapipe
+  // hosts of 128- and 256-bit SIMD.
+  EXPECT_LT(after.meanError, 0.0036);
+  EXPECT_LE(after.missing, 8u);
+  if (HasFailure()) {
+    const std::string prefix = (spec::testing::testOutputDir() / "coarse_contact.").string();
+    image::writePng(prefix + "chords.png", chords.image);
+    image::writePng(prefix + "refined.png", refined.image);
+    image::writePng(prefix + "expected.png", expected.image);
+  }
+}
+
 }  // namespace
 }  // namespace spec::passes_test

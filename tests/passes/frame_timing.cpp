@@ -4,7 +4,10 @@
 // median GPU time of every pass and the median wall time (prepare + record +
 // submit + wait + readback) per method, then the solver's statuses and mean
 // iterations on one more exact frame. With an output folder, also writes
-// <method>.png and iterations.png (the figure-3c image) there.
+// <method>.png and iterations.png (the figure-3c image) there. Last, the
+// exact method with the paper's edges (vertices only) and with the edge pass
+// (clipped and refined, the default), frames taken in turn, with the median
+// ratio of their wall times and what the edge pass did.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +28,44 @@ namespace {
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+// The exact frame with SPECULAR_EDGES_VERTICES and with the default edges,
+// in turn, so that both see the same machine load.
+void compareEdges(const spec::gpu::Context& ctx, VkCommandPool pool, const spec::scene::Scene& scene,
+                  const spec::scene::Camera& camera, uint32_t size, int runs) {
+  using namespace spec;
+  const SpecularEdges modes[2] = {SPECULAR_EDGES_VERTICES, SPECULAR_EDGES_CLIP_AND_REFINE};
+  reflection::ReflectionRenderer renderers[2];
+  for (int m = 0; m < 2; ++m) {
+    reflection::ReflectionRenderOptions options;
+    options.width = options.height = size;
+    options.edges = modes[m];
+    options.keepSolverResults = m == 1;  // the edge statistics come with the results
+    renderers[m] = reflection::createReflectionRenderer(ctx, pool, scene, options);
+    reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);  // warm-up
+  }
+  std::vector<double> wall[2], compact[2], ratios;
+  SpecularEdgeStats stats{};
+  for (int run = 0; run < runs; ++run) {
+    double frameWall[2] = {};
+    for (int m = 0; m < 2; ++m) {
+      const reflection::ReflectionFrame frame =
+          reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);
+      frameWall[m] = frame.wallMilliseconds;
+      wall[m].push_back(frame.wallMilliseconds);
+      for (const gpu::PassTime& pass : frame.passTimes)
+        if (pass.name == "compact") compact[m].push_back(pass.milliseconds);
+      if (m == 1 && !frame.solves.empty()) stats = frame.solves[0].edges;
+    }
+    ratios.push_back(frameWall[1] / frameWall[0]);
+  }
+  std::printf("exact, vertices only: wall %.2f ms, compaction %.2f ms; clipped and refined: wall %.2f "
+              "ms, edge pass %.2f ms; ratio %.3f (median of per-run ratios)\n",
+              median(wall[0]), median(compact[0]), median(wall[1]), median(compact[1]), median(ratios));
+  std::printf("edge pass: %u triangles listed, %u refined, %u clipped, %u pieces drawn\n",
+              stats.trianglesListed, stats.trianglesRefined, stats.trianglesClipped, stats.extraTriangles);
+  for (reflection::ReflectionRenderer& r : renderers) reflection::destroyReflectionRenderer(ctx.device, r);
 }
 
 }  // namespace
@@ -106,6 +147,7 @@ int main(int argc, char** argv) {
       }
     }
     reflection::destroyReflectionRenderer(ctx.device, renderer);
+    compareEdges(ctx, pool, scene, camera, size, runs);
     vkDestroyCommandPool(ctx.device, pool, nullptr);
     gpu::destroyContext(ctx);
     return 0;
