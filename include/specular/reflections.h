@@ -289,6 +289,9 @@ typedef enum SpecularEdges {
    * more than refinePixels at its midpoint is split there, recursively up to
    * refineLevels halvings. */
   SPECULAR_EDGES_CLIP_AND_REFINE = 0,
+  /* (Both: a compute pass after the solve; the pieces are drawn from extra
+   * vertex slots, three per source triangle plus 768 per instance, and what
+   * does not fit is left out; the solves on edges use the robust solver.) */
   SPECULAR_EDGES_CLIP = 1,    /* cut, but every edge a straight chord */
   SPECULAR_EDGES_VERTICES = 2 /* the paper's: a triangle is drawn only when its three
                                  vertices reflect, with straight edges */
@@ -603,8 +606,9 @@ typedef struct SpecularFrameStats {
 /* Records the whole method for one frame into `commandBuffer` (outside any
  * render pass / dynamic rendering): per reflector on screen, the transform of
  * every instance's vertices into the reflector's space, the solve, the
- * triangle compaction, the back-face depth, the mask, the reflected scene lit
- * by `lights` with `shadows`, and the composite onto the colour target.
+ * triangle compaction (with the edge pass, SpecularEdges), the back-face
+ * depth, the mask, the reflected scene lit by `lights` with `shadows`, and the
+ * composite onto the colour target.
  * Submits and waits for nothing. `stats` is optional. */
 SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
                                    const SpecularFrameDesc* frame, SpecularFrameStats* stats);

@@ -30,9 +30,12 @@ constexpr uint32_t kLocalSize = SPEC_HOST_LOCAL_SIZE;
 // the edge, under a pixel for edges of up to a thousand pixels.
 constexpr uint32_t kBisections = 6;
 // A reflected edge shorter than this many refinePixels is not tested: an arc
-// whose chord is c px misses it by about c * angle / 8, so at 4 times the
-// allowed miss the arc would have to turn by 2 radians.
-constexpr float kMinChordInRefinePixels = 8.0f;
+// whose chord is c px misses it by about c * angle / 8, so at 16 times the
+// allowed miss the arc would have to turn by half a radian. On the built-in
+// scene at 512x512 (lavapipe, 2026-12-15) 4, 8 and 16 times list 17429, 7942
+// and 3334 triangles and refine 625, 617 and 488 of them, at mean FLIP
+// 0.0850, 0.0850 and 0.0854 over the teapot: the pass's cost follows the list.
+constexpr float kMinChordInRefinePixels = 16.0f;
 
 // The compute pipeline for one reflector kind and mirror side, made on first use.
 VkPipeline computePipeline(SpecularContext_T& c, uint32_t kind, uint32_t side) {

@@ -46,7 +46,12 @@ void renderCompareSheet(const Arguments& args, GpuSession& gpu, const scene::Sce
   std::printf("-- envmap\n");
   reflection::ReflectionRenderOptions envOptions = options;
   envOptions.method = reflection::ReflectionMethod::EnvMap;
+  envOptions.envMap.parallaxCorrected = false;
   const RenderOutput envmap = renderRaster(gpu, scene, camera, envOptions);
+  // The variant games ship, so the exact method is measured against a fair baseline too.
+  std::printf("-- envmap, box-projected\n");
+  envOptions.envMap.parallaxCorrected = true;
+  const RenderOutput parallax = renderRaster(gpu, scene, camera, envOptions);
   std::printf("-- embree reference\n");
   const RenderOutput reference = renderEmbree(args, scene, camera, w, h);
 
@@ -57,10 +62,16 @@ void renderCompareSheet(const Arguments& args, GpuSession& gpu, const scene::Sce
   compare.mask = &mask;
   const image::CompareResult exactError = image::compareImages(exact.image, reference.image, compare);
   const image::CompareResult envError = image::compareImages(envmap.image, reference.image, compare);
+  const image::CompareResult parallaxError =
+      image::compareImages(parallax.image, reference.image, compare);
   std::printf("exact  vs reference: %s\n", image::formatCompareText(exactError).c_str());
   std::printf("envmap vs reference: %s\n", image::formatCompareText(envError).c_str());
+  std::printf("box-projected envmap vs reference: %s\n",
+              image::formatCompareText(parallaxError).c_str());
   if (exactError.meanAbsError > 0.0)
-    std::printf("envmap / exact mean error: %.1fx\n", envError.meanAbsError / exactError.meanAbsError);
+    std::printf("envmap / exact mean error: %.1fx, box-projected envmap / exact: %.1fx\n",
+                envError.meanAbsError / exactError.meanAbsError,
+                parallaxError.meanAbsError / exactError.meanAbsError);
 
   std::vector<gpu_shared::SolverResult> results;
   for (const reflection::ReflectorSolve& solve : exact.solves)
@@ -71,15 +82,19 @@ void renderCompareSheet(const Arguments& args, GpuSession& gpu, const scene::Sce
   std::vector<SheetPanel> panels = {
       {"exact (this method)", image::toneMap(exact.image, output.toneMap), metricsCaption(exactError)},
       {"environment map", image::toneMap(envmap.image, output.toneMap), metricsCaption(envError)},
+      {"envmap, box-projected", image::toneMap(parallax.image, output.toneMap),
+       metricsCaption(parallaxError)},
       {"Embree reference", image::toneMap(reference.image, output.toneMap), "ray traced, 1 bounce"},
       {"exact - reference", image::makeDiffImage(exact.image, reference.image, compare),
        "grey: off the reflector\nteal: 2/255, yellow: 4/255+"},
       {"envmap - reference", image::makeDiffImage(envmap.image, reference.image, compare),
        "grey: off the reflector\nteal: 2/255, yellow: 4/255+"},
+      {"box-projected - reference", image::makeDiffImage(parallax.image, reference.image, compare),
+       "grey: off the reflector\nteal: 2/255, yellow: 4/255+"},
       {"solver iterations", image::toneMap(iterations, {0.0f, image::ToneCurve::Clamp}),
        "per reflected vertex\nblue 1 .. red " + std::to_string(exactOptions.solver.maxIterations)},
   };
-  image::writePng(output.imagePath, composeSheet(panels, 3));
+  image::writePng(output.imagePath, composeSheet(panels, 4));
   std::printf("wrote %s\n", output.imagePath.c_str());
 }
 

@@ -80,6 +80,35 @@ TEST_F(ApiBoundaryTest, AColourFormatWithoutBlendingIsRefused) {
   EXPECT_NE(log[0].find("COLOR_ATTACHMENT_BLEND"), std::string::npos) << log[0];
 }
 
+// The edge settings of version 0.3: checked by field, and a host built
+// against 0.2 (its structSize ends before them) gets their defaults.
+TEST_F(ApiBoundaryTest, EdgeSettingsAreCheckedAndAnOlderHostGetsTheirDefaults) {
+  SpecularContext context = nullptr;
+  const auto refused = [&](SpecularContextDesc d, const char* field) {
+    EXPECT_EQ(specularCreateContext(&d, &context), SPECULAR_ERROR_INVALID_ARGUMENT) << field;
+    ASSERT_FALSE(log.empty());
+    EXPECT_NE(log.back().find(field), std::string::npos) << log.back();
+    EXPECT_EQ(context, nullptr);
+  };
+  SpecularContextDesc d = contextDesc();
+  d.edges = static_cast<SpecularEdges>(7);
+  refused(d, "desc.edges");
+  d = contextDesc();
+  d.refineLevels = 9;
+  refused(d, "desc.refineLevels");
+  d = contextDesc();
+  d.refinePixels = std::nanf("");
+  refused(d, "desc.refinePixels");
+  d = contextDesc();
+  d.refinePixels = -1.0f;
+  refused(d, "desc.refinePixels");
+  d = contextDesc();
+  d.edges = static_cast<SpecularEdges>(7);  // beyond a 0.2 host's structSize: never read
+  d.structSize = offsetof(SpecularContextDesc, edges);
+  ASSERT_EQ(specularCreateContext(&d, &context), SPECULAR_SUCCESS);
+  specularDestroyContext(context);
+}
+
 TEST_F(ApiBoundaryTest, BadDescriptionsAreRefusedWithTheirField) {
   SpecularContextDesc d = contextDesc();
   SpecularContext context = nullptr;
