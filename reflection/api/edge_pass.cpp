@@ -37,35 +37,29 @@ constexpr uint32_t kBisections = 6;
 // 0.0850, 0.0850 and 0.0854 over the teapot: the pass's cost follows the list.
 constexpr float kMinChordInRefinePixels = 16.0f;
 
-// The compute pipeline for one reflector kind and mirror side, made on first use.
-VkPipeline computePipeline(SpecularContext_T& c, uint32_t kind, uint32_t side) {
-  EdgePipelines& e = c.edgePipelines;
-  VkPipeline& pipeline = e.compute[kind][side];
+// A compute pipeline of the pass made from `code` on first use, into `pipeline`.
+template <size_t N>
+VkPipeline computePipeline(SpecularContext_T& c, VkPipeline& pipeline, const uint32_t (&code)[N],
+                           const VkSpecializationInfo* specialization) {
   if (pipeline) return pipeline;
-  const bool cube = kind == SPEC_REFLECTOR_CUBE_MAP;
-  const VkAllocationCallbacks* cb = e.callbacks;
-  VkShaderModule shader = cube ? gpu::createShaderModule(c.gpu.device, spv_host_edges_cube_comp, cb)
-                               : gpu::createShaderModule(c.gpu.device, spv_host_edges_analytic_comp, cb);
+  const VkAllocationCallbacks* cb = c.edgePipelines.callbacks;
+  VkShaderModule shader = gpu::createShaderModule(c.gpu.device, code, cb);
   gpu::ScopeExit release([&] { vkDestroyShaderModule(c.gpu.device, shader, cb); });
+  pipeline = gpu::createComputePipeline(c.gpu.device, c.edgePipelines.computeLayout, shader,
+                                        specialization, "main", c.desc.pipelineCache, cb);
+  return pipeline;
+}
+
+// The second step's pipeline for one reflector kind and mirror side.
+VkPipeline workPipeline(SpecularContext_T& c, uint32_t kind, uint32_t side) {
   const uint32_t kinds[2] = {kind, side};
   const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(uint32_t)},
                                                {1, sizeof(uint32_t), sizeof(uint32_t)}};
   const VkSpecializationInfo specialization{2, entries, sizeof(kinds), kinds};
-  pipeline = gpu::createComputePipeline(c.gpu.device, e.computeLayout, shader, &specialization,
-                                        "main", c.desc.pipelineCache, cb);
-  return pipeline;
-}
-
-// The first step's pipeline, made on first use.
-VkPipeline classifyPipeline(SpecularContext_T& c) {
-  EdgePipelines& e = c.edgePipelines;
-  if (e.classify) return e.classify;
-  const VkAllocationCallbacks* cb = e.callbacks;
-  VkShaderModule shader = gpu::createShaderModule(c.gpu.device, spv_host_edges_classify_comp, cb);
-  gpu::ScopeExit release([&] { vkDestroyShaderModule(c.gpu.device, shader, cb); });
-  e.classify = gpu::createComputePipeline(c.gpu.device, e.computeLayout, shader, nullptr, "main",
-                                          c.desc.pipelineCache, cb);
-  return e.classify;
+  VkPipeline& pipeline = c.edgePipelines.compute[kind][side];
+  return kind == SPEC_REFLECTOR_CUBE_MAP
+             ? computePipeline(c, pipeline, spv_host_edges_cube_comp, &specialization)
+             : computePipeline(c, pipeline, spv_host_edges_analytic_comp, &specialization);
 }
 
 // The extra triangles' pipeline: the reflected scene's state, its own vertex stage.
@@ -213,8 +207,8 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     gpu::DescriptorWriter(s.draw)
         .buffer(SPEC_EDGE_DRAW_VERTICES, kStorage, buffers.edgeVertices.buffer)
         .update(device);
-    classifyPipeline(c);
-    computePipeline(c, x.params.kinds.y, x.params.kinds.z);
+    computePipeline(c, c.edgePipelines.classify, spv_host_edges_classify_comp, nullptr);
+    workPipeline(c, x.params.kinds.y, x.params.kinds.z);
     drawPipeline(c);
   }
   return sets;

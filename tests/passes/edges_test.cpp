@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -73,17 +75,38 @@ Measured measure(const TestScene& t, const reflection::ReflectionFrame& frame,
   return m;
 }
 
-TEST_F(EdgesTest, CoarseObjectsTouchingAMirrorLoseNoReflectedTriangles) {
-  const TestScene t = coarseContactScene();
-  const reference::ReferenceResult expected = reference(t);
-  const reflection::ReflectionFrame vertices = exact(t, SPECULAR_EDGES_VERTICES);
-  const reflection::ReflectionFrame clipped = exact(t, SPECULAR_EDGES_CLIP);
-  const Measured before = measure(t, vertices, expected);
-  const Measured after = measure(t, clipped, expected);
-  std::printf("coarse contact, %ux%u: vertices only MAE %.5f, %llu pixels missing; clipped MAE %.5f, "
-              "%llu missing\n",
-              kSize, kSize, before.meanError, (unsigned long long)before.missing, after.meanError,
-              (unsigned long long)after.missing);
+// The coarse-contact scene with the edges `before` and `after`, measured
+// against the reference (printed, and the images written when the test fails).
+class CoarseContact : public EdgesTest {
+ protected:
+  void compare(SpecularEdges beforeEdges, const char* beforeName, SpecularEdges afterEdges,
+               const char* afterName) {
+    const TestScene t = coarseContactScene();
+    const reference::ReferenceResult expected = reference(t);
+    const reflection::ReflectionFrame first = exact(t, beforeEdges);
+    const reflection::ReflectionFrame second = exact(t, afterEdges);
+    before = measure(t, first, expected);
+    after = measure(t, second, expected);
+    std::printf("coarse contact, %ux%u: %s MAE %.5f, %llu pixels missing; %s MAE %.5f, %llu\n", kSize,
+                kSize, beforeName, before.meanError, (unsigned long long)before.missing, afterName,
+                after.meanError, (unsigned long long)after.missing);
+    images = {{beforeName, first.image}, {afterName, second.image}, {"expected", expected.image}};
+  }
+
+  void TearDown() override {
+    if (HasFailure())
+      for (const auto& [name, picture] : images)
+        image::writePng((spec::testing::testOutputDir() / ("coarse_contact." + name + ".png")).string(),
+                        picture);
+    EdgesTest::TearDown();
+  }
+
+  Measured before, after;
+  std::vector<std::pair<std::string, image::ImageRGBA>> images;
+};
+
+TEST_F(CoarseContact, NoReflectedTriangleIsLost) {
+  compare(SPECULAR_EDGES_VERTICES, "vertices", SPECULAR_EDGES_CLIP, "clipped");
   // Measured on lavapipe at 160x160 (2026-12-15): vertices only MAE 0.0314 with
   // 439 pixels missing (the box's reflection gone: each of its triangles has
   // a corner inside the sphere or beyond its contour); clipped MAE 0.0047 with
@@ -92,39 +115,19 @@ TEST_F(EdgesTest, CoarseObjectsTouchingAMirrorLoseNoReflectedTriangles) {
   // 256-bit SIMD.
   EXPECT_LE(after.missing, 40u);
   EXPECT_LT(after.meanError, 0.007);
-  if (HasFailure()) {
-    const std::string prefix = (spec::testing::testOutputDir() / "coarse_contact.").string();
-    image::writePng(prefix + "vertices.png", vertices.image);
-    image::writePng(prefix + "clipped.png", clipped.image);
-    image::writePng(prefix + "expected.png", expected.image);
-  }
 }
 
 // The coarse objects' reflected edges are arcs on the sphere, drawn as straight
 // chords between their reflected ends unless they are split.
-TEST_F(EdgesTest, CurvedReflectionsOfLongEdgesAreRefined) {
-  const TestScene t = coarseContactScene();
-  const reference::ReferenceResult expected = reference(t);
-  const reflection::ReflectionFrame chords = exact(t, SPECULAR_EDGES_CLIP);
-  const reflection::ReflectionFrame refined = exact(t, SPECULAR_EDGES_CLIP_AND_REFINE);
-  const Measured before = measure(t, chords, expected);
-  const Measured after = measure(t, refined, expected);
-  std::printf("coarse contact, %ux%u: chords MAE %.5f, %llu pixels wrong; refined MAE %.5f, %llu\n",
-              kSize, kSize, before.meanError, (unsigned long long)before.missing, after.meanError,
-              (unsigned long long)after.missing);
+TEST_F(CoarseContact, CurvedReflectionsOfLongEdgesAreRefined) {
+  compare(SPECULAR_EDGES_CLIP, "chords", SPECULAR_EDGES_CLIP_AND_REFINE, "refined");
   // Measured on lavapipe at 160x160 (2026-12-15): chords MAE 0.00474 with 27
-  // pixels wrong, refined 0.00237 with 3 (the reflected silhouettes of the
+  // pixels wrong, refined 0.00238 with 3 (the reflected silhouettes of the
   // box and the icosahedron follow their arcs). Bounds about 1.5x the refined
   // measurement, for the +-1 px differences along edges between lavapipe
   // hosts of 128- and 256-bit SIMD.
   EXPECT_LT(after.meanError, 0.0036);
   EXPECT_LE(after.missing, 8u);
-  if (HasFailure()) {
-    const std::string prefix = (spec::testing::testOutputDir() / "coarse_contact.").string();
-    image::writePng(prefix + "chords.png", chords.image);
-    image::writePng(prefix + "refined.png", refined.image);
-    image::writePng(prefix + "expected.png", expected.image);
-  }
 }
 
 }  // namespace
