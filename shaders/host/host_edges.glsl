@@ -1,8 +1,7 @@
 // The edge pass's second step, one invocation per triangle that the first
 // (host_edges_classify.comp) listed, of one instance, for one reflector.
-// Beyond the paper
-// (section 4.5), which draws a triangle only when its three vertices reflect
-// and then with straight edges:
+// Beyond the paper (section 4.5), which draws a triangle only when its three
+// vertices reflect and then with straight edges:
 // - a triangle whose reflection ends inside it (some vertices without one:
 //   beyond the reflector's contour seen from the eye or its clip plane, or
 //   inside the mirror) is cut where it ends: on each edge from a vertex that

@@ -5,9 +5,9 @@
 // submit + wait + readback) per method, then the solver's statuses and mean
 // iterations on one more exact frame. With an output folder, also writes
 // <method>.png and iterations.png (the figure-3c image) there. Last, the
-// exact method with the paper's edges (vertices only) and with the edge pass
-// (clipped and refined, the default), frames taken in turn, with the median
-// ratio of their wall times and what the edge pass did.
+// exact method with the paper's edges (vertices only), clipped, and clipped
+// and refined (the default), frames taken in turn, with the median ratio of
+// their wall times and what the edge pass did.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,41 +30,50 @@ double median(std::vector<double> values) {
   return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
-// The exact frame with SPECULAR_EDGES_VERTICES and with the default edges,
-// in turn, so that both see the same machine load.
+// The exact frame with the paper's edges (SPECULAR_EDGES_VERTICES), clipped,
+// and clipped and refined (the default), in turn, so that all see the same
+// machine load.
 void compareEdges(const spec::gpu::Context& ctx, VkCommandPool pool, const spec::scene::Scene& scene,
                   const spec::scene::Camera& camera, uint32_t size, int runs) {
   using namespace spec;
-  const SpecularEdges modes[2] = {SPECULAR_EDGES_VERTICES, SPECULAR_EDGES_CLIP_AND_REFINE};
-  reflection::ReflectionRenderer renderers[2];
-  for (int m = 0; m < 2; ++m) {
+  constexpr int kModes = 3;
+  const SpecularEdges modes[kModes] = {SPECULAR_EDGES_VERTICES, SPECULAR_EDGES_CLIP,
+                                       SPECULAR_EDGES_CLIP_AND_REFINE};
+  const char* names[kModes] = {"vertices only", "clipped", "clipped and refined"};
+  reflection::ReflectionRenderer renderers[kModes];
+  for (int m = 0; m < kModes; ++m) {
     reflection::ReflectionRenderOptions options;
     options.width = options.height = size;
     options.edges = modes[m];
-    options.keepSolverResults = m == 1;  // the edge statistics come with the results
+    options.keepSolverResults = m > 0;  // the edge statistics come with the results
     renderers[m] = reflection::createReflectionRenderer(ctx, pool, scene, options);
     reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);  // warm-up
   }
-  std::vector<double> wall[2], compact[2], ratios;
-  SpecularEdgeStats stats{};
+  std::vector<double> wall[kModes], compact[kModes], ratios[kModes];
+  SpecularEdgeStats stats[kModes] = {};
   for (int run = 0; run < runs; ++run) {
-    double frameWall[2] = {};
-    for (int m = 0; m < 2; ++m) {
+    double frameWall[kModes] = {};
+    for (int m = 0; m < kModes; ++m) {
       const reflection::ReflectionFrame frame =
           reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);
       frameWall[m] = frame.wallMilliseconds;
       wall[m].push_back(frame.wallMilliseconds);
       for (const gpu::PassTime& pass : frame.passTimes)
         if (pass.name == "compact") compact[m].push_back(pass.milliseconds);
-      if (m == 1 && !frame.solves.empty()) stats = frame.solves[0].edges;
+      if (!frame.solves.empty()) stats[m] = frame.solves[0].edges;
     }
-    ratios.push_back(frameWall[1] / frameWall[0]);
+    for (int m = 0; m < kModes; ++m) ratios[m].push_back(frameWall[m] / frameWall[0]);
   }
-  std::printf("exact, vertices only: wall %.2f ms, compaction %.2f ms; clipped and refined: wall %.2f "
-              "ms, edge pass %.2f ms; ratio %.3f (median of per-run ratios)\n",
-              median(wall[0]), median(compact[0]), median(wall[1]), median(compact[1]), median(ratios));
-  std::printf("edge pass: %u triangles listed, %u refined, %u clipped, %u pieces drawn\n",
-              stats.trianglesListed, stats.trianglesRefined, stats.trianglesClipped, stats.extraTriangles);
+  for (int m = 0; m < kModes; ++m) {
+    std::printf("exact, %s: wall %.2f ms, compaction or edge pass %.2f ms, ratio to vertices only "
+                "%.3f (median of per-run ratios)",
+                names[m], median(wall[m]), median(compact[m]), median(ratios[m]));
+    if (m > 0)
+      std::printf("; %u triangles listed, %u refined, %u clipped, %u pieces drawn",
+                  stats[m].trianglesListed, stats[m].trianglesRefined, stats[m].trianglesClipped,
+                  stats[m].extraTriangles);
+    std::printf("\n");
+  }
   for (reflection::ReflectionRenderer& r : renderers) reflection::destroyReflectionRenderer(ctx.device, r);
 }
 
