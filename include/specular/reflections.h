@@ -280,6 +280,23 @@ typedef enum SpecularSolver {
   SPECULAR_SOLVER_RH06 = 1    /* the paper's triangle secant method */
 } SpecularSolver;
 
+/* What is drawn between the reflected vertices (added in version 0.3). */
+typedef enum SpecularEdges {
+  /* The default: a triangle whose reflection ends inside it (some vertices
+   * beyond the reflector's contour seen from the eye or its clip plane, or
+   * inside it) is cut where it ends, the new boundary points solved like
+   * vertices; and an edge whose true reflection leaves the straight chord by
+   * more than refinePixels at its midpoint is split there, recursively up to
+   * refineLevels halvings. */
+  SPECULAR_EDGES_CLIP_AND_REFINE = 0,
+  /* (Both: a compute pass after the solve; the pieces are drawn from extra
+   * vertex slots, three per source triangle plus 768 per instance, and what
+   * does not fit is left out; the solves on edges use the robust solver.) */
+  SPECULAR_EDGES_CLIP = 1,    /* cut, but every edge a straight chord */
+  SPECULAR_EDGES_VERTICES = 2 /* the paper's: a triangle is drawn only when its three
+                                 vertices reflect, with straight edges */
+} SpecularEdges;
+
 typedef struct SpecularContextDesc {
   SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_CONTEXT_DESC */
   uint32_t structSize;
@@ -327,7 +344,8 @@ typedef struct SpecularContextDesc {
    * its size (see "Errors"). */
   VkDeviceSize deviceMemoryBudget;
 
-  /* Fields added in version 0.3 (zero for an older host: off). */
+  /* Fields added in version 0.3 (zero for an older host: no own shadow pass,
+   * the edge pass at its defaults). */
 
   /* The module's own shadow pass, for a host that has no shadow maps: when
    * not 0, every frame whose shadows.depthArrayView is null is lit with
@@ -349,6 +367,11 @@ typedef struct SpecularContextDesc {
    * holds every shadow caster and receiver of every frame (a level's
    * bounds); finite, min <= max. Outside it nothing is shadowed. */
   float ownShadowBounds[6];
+
+  /* The edge pass (zero: its default). */
+  SpecularEdges edges;
+  uint32_t refineLevels; /* CLIP_AND_REFINE: halvings of an edge at most, 1 to 8; 0: 3 */
+  float refinePixels;    /* CLIP_AND_REFINE: the chord's allowed miss, in (0, 100] pixels; 0: 0.5 */
 } SpecularContextDesc;
 
 /* Creates the module's context on the host's device: loads every Vulkan
@@ -619,8 +642,9 @@ typedef struct SpecularFrameStats {
 /* Records the whole method for one frame into `commandBuffer` (outside any
  * render pass / dynamic rendering): per reflector on screen, the transform of
  * every instance's vertices into the reflector's space, the solve, the
- * triangle compaction, the back-face depth, the mask, the reflected scene lit
- * by `lights` with `shadows`, and the composite onto the colour target.
+ * triangle compaction (with the edge pass, SpecularEdges), the back-face
+ * depth, the mask, the reflected scene lit by `lights` with `shadows`, and the
+ * composite onto the colour target.
  * Submits and waits for nothing. `stats` is optional. */
 SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
                                    const SpecularFrameDesc* frame, SpecularFrameStats* stats);
@@ -633,6 +657,25 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
  * it right after specularRecordFrame, in the same command buffer. The copy
  * is 32 bytes times the frame's world-vertex count, and nothing when
  * that reflector was off screen (`bytesWritten` 0). For tests and tools. */
+/* What the edge pass (SpecularEdges) did for one reflector in a frame
+ * (added in version 0.3), over all instances. */
+typedef struct SpecularEdgeStats {
+  uint32_t trianglesListed;  /* straddling the end of the reflection, or with a reflected
+                                edge long enough to be tested for refinement */
+  uint32_t trianglesRefined; /* of those, with an edge split */
+  uint32_t trianglesClipped; /* of those, cut where their reflection ends */
+  uint32_t extraTriangles;   /* the pieces drawn for the listed triangles */
+} SpecularEdgeStats;
+
+/* Records a copy of reflector `reflectorIndex`'s SpecularEdgeStats of the
+ * slot's last recorded frame (16 bytes, written on the GPU) into `dst` at
+ * `dstOffset`, as specularCmdCopySolverResults does; nothing when that
+ * reflector was off screen or the edges are SPECULAR_EDGES_VERTICES
+ * (`bytesWritten` 0). For tests and tools. */
+SpecularResult specularCmdCopyEdgeStats(SpecularContext context, VkCommandBuffer commandBuffer,
+                                        uint32_t frameSlot, uint32_t reflectorIndex, VkBuffer dst,
+                                        VkDeviceSize dstOffset, VkDeviceSize* bytesWritten);
+
 SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
                                             uint32_t frameSlot, uint32_t reflectorIndex,
                                             VkBuffer dst, VkDeviceSize dstOffset,

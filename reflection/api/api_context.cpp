@@ -16,6 +16,7 @@
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/api_state.h"
+#include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/own_shadows.h"
 #include "reflection/api/requirements.h"
@@ -168,6 +169,7 @@ void destroyContextObjects(SpecularContext_T& c) {
   c.shapes.clear();
   c.meshes.clear();
   destroyOwnShadowPass(device, c.gpu.allocationCallbacks, c.ownShadowPass);
+  destroyEdgePipelines(device, c.edgePipelines);
   destroyPipelines(device, c.pipelines);
   if (c.solverPass.analyticSetLayout) destroySolverPass(device, c.solverPass);
   const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
@@ -200,6 +202,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     c->desc = readDesc(desc);
     c->solver = solverOptions(c->desc);
     checkOwnShadowOptions(c->desc);
+    c->edges = edgeOptions(c->desc);
     const RequirementCheck check =
         checkRequirements(c->desc.instance, c->desc.physicalDevice, c->desc.getInstanceProcAddr,
                           c->desc.colorFormat, VK_FORMAT_UNDEFINED,
@@ -227,6 +230,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
                                    c->depthStencilFormat, c->desc.maskSource,
                                    c->desc.allocationCallbacks);
     c->ownShadowPass = createOwnShadowPass(*c);
+    createEdgeLayouts(*c);
     c->slots.resize(c->desc.framesInFlight);
     c->slotReleases.resize(c->desc.framesInFlight);
     *context = c.release();

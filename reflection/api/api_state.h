@@ -53,6 +53,12 @@ struct SlotReflector {
   gpu::Buffer results;    // SolverResult per world vertex
   gpu::Buffer commands;   // VkDrawIndexedIndirectCommand per instance
   gpu::Buffer compacted;  // uint32 per index of every instance
+  gpu::Buffer edgeVertices;  // HostEdgeVertex per edge slot of every instance
+  gpu::Buffer edgeDraws;     // VkDrawIndirectCommand per instance
+  gpu::Buffer edgeParams;    // HostEdgeParams (Upload)
+  gpu::Buffer edgeWork;      // uint32 per triangle of every instance: those the edge pass works on
+  gpu::Buffer edgeDispatch;  // uvec4 per instance: VkDispatchIndirectCommand and the count
+  gpu::Buffer edgeStats;     // SpecularEdgeStats of the last frame
 };
 
 // The module's own shadow maps in one slot (SpecularContextDesc::
@@ -72,6 +78,8 @@ struct FrameSlot {
   gpu::Buffer lightShadows; // LightShadow[] (Upload)
   gpu::Buffer shadowMatrices;  // mat4[] (Upload)
   gpu::Buffer initialCommands;  // VkDrawIndexedIndirectCommand[] (Upload)
+  gpu::Buffer initialEdgeDraws;  // VkDrawIndirectCommand[] (Upload)
+  gpu::Buffer initialEdgeDispatch;  // uvec4[] (Upload)
   std::vector<SlotReflector> reflectors;
   OwnShadowMaps ownShadows;
   VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -112,6 +120,27 @@ struct OwnShadowPass {
   VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
+// The edge pass (edge_pass.h): layouts made with the context, pipelines made
+// when a frame first needs them.
+struct EdgePipelines {
+  VkDescriptorSetLayout set = VK_NULL_HANDLE;          // set 1 of the pass
+  VkDescriptorSetLayout cubeSet = VK_NULL_HANDLE;      // set 2: a mesh reflector's cube map
+  VkDescriptorSetLayout drawVertices = VK_NULL_HANDLE; // set 3 of the extra draw
+  VkPipelineLayout computeLayout = VK_NULL_HANDLE;
+  VkPipelineLayout drawLayout = VK_NULL_HANDLE;
+  VkPipeline classify = VK_NULL_HANDLE;
+  VkPipeline compute[3][2] = {};  // [SPEC_REFLECTOR_*][SPEC_MIRROR_*]
+  VkPipeline draw = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks = nullptr;
+};
+
+// SpecularContextDesc's edge settings with their defaults filled in.
+struct EdgeOptions {
+  SpecularEdges mode = SPECULAR_EDGES_CLIP_AND_REFINE;
+  uint32_t refineLevels = 3;
+  float refinePixels = 0.5f;
+};
+
 }  // namespace spec::reflection::api
 
 struct SpecularContext_T {
@@ -124,6 +153,8 @@ struct SpecularContext_T {
   spec::reflection::SolverPass solverPass;
   spec::reflection::api::Pipelines pipelines;
   spec::reflection::api::OwnShadowPass ownShadowPass;
+  spec::reflection::api::EdgeOptions edges;
+  spec::reflection::api::EdgePipelines edgePipelines;
   VkSampler pointSampler = VK_NULL_HANDLE;
   VkSampler shadowSampler = VK_NULL_HANDLE;  // comparison, linear
   spec::gpu::Image white;          // 1x1 base colour stand-in

@@ -178,6 +178,7 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
     const glm::vec3 bounds[] = {gpuScene.boundsMin, gpuScene.boundsMax};
     std::memcpy(desc.ownShadowBounds, bounds, sizeof(desc.ownShadowBounds));
   }
+  desc.edges = options.edges;
   desc.log = captureLog;
   check(specularCreateContext(&desc, &host.context), "specularCreateContext");
   try {

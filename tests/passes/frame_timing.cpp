@@ -4,7 +4,10 @@
 // median GPU time of every pass and the median wall time (prepare + record +
 // submit + wait + readback) per method, then the solver's statuses and mean
 // iterations on one more exact frame. With an output folder, also writes
-// <method>.png and iterations.png (the figure-3c image) there.
+// <method>.png and iterations.png (the figure-3c image) there. Last, the
+// exact method with the paper's edges (vertices only), clipped, and clipped
+// and refined (the default), frames taken in turn, with the median ratio of
+// their wall times and what the edge pass did.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +28,53 @@ namespace {
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+// The exact frame with the paper's edges (SPECULAR_EDGES_VERTICES), clipped,
+// and clipped and refined (the default), in turn, so that all see the same
+// machine load.
+void compareEdges(const spec::gpu::Context& ctx, VkCommandPool pool, const spec::scene::Scene& scene,
+                  const spec::scene::Camera& camera, uint32_t size, int runs) {
+  using namespace spec;
+  constexpr int kModes = 3;
+  const SpecularEdges modes[kModes] = {SPECULAR_EDGES_VERTICES, SPECULAR_EDGES_CLIP,
+                                       SPECULAR_EDGES_CLIP_AND_REFINE};
+  const char* names[kModes] = {"vertices only", "clipped", "clipped and refined"};
+  reflection::ReflectionRenderer renderers[kModes];
+  for (int m = 0; m < kModes; ++m) {
+    reflection::ReflectionRenderOptions options;
+    options.width = options.height = size;
+    options.edges = modes[m];
+    options.keepSolverResults = m > 0;  // the edge statistics come with the results
+    renderers[m] = reflection::createReflectionRenderer(ctx, pool, scene, options);
+    reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);  // warm-up
+  }
+  std::vector<double> wall[kModes], compact[kModes], ratios[kModes];
+  SpecularEdgeStats stats[kModes] = {};
+  for (int run = 0; run < runs; ++run) {
+    double frameWall[kModes] = {};
+    for (int m = 0; m < kModes; ++m) {
+      const reflection::ReflectionFrame frame =
+          reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);
+      frameWall[m] = frame.wallMilliseconds;
+      wall[m].push_back(frame.wallMilliseconds);
+      for (const gpu::PassTime& pass : frame.passTimes)
+        if (pass.name == "compact") compact[m].push_back(pass.milliseconds);
+      if (!frame.solves.empty()) stats[m] = frame.solves[0].edges;
+    }
+    for (int m = 0; m < kModes; ++m) ratios[m].push_back(frameWall[m] / frameWall[0]);
+  }
+  for (int m = 0; m < kModes; ++m) {
+    std::printf("exact, %s: wall %.2f ms, compaction or edge pass %.2f ms, ratio to vertices only "
+                "%.3f (median of per-run ratios)",
+                names[m], median(wall[m]), median(compact[m]), median(ratios[m]));
+    if (m > 0)
+      std::printf("; %u triangles listed, %u refined, %u clipped, %u pieces drawn",
+                  stats[m].trianglesListed, stats[m].trianglesRefined, stats[m].trianglesClipped,
+                  stats[m].extraTriangles);
+    std::printf("\n");
+  }
+  for (reflection::ReflectionRenderer& r : renderers) reflection::destroyReflectionRenderer(ctx.device, r);
 }
 
 }  // namespace
@@ -106,6 +156,7 @@ int main(int argc, char** argv) {
       }
     }
     reflection::destroyReflectionRenderer(ctx.device, renderer);
+    compareEdges(ctx, pool, scene, camera, size, runs);
     vkDestroyCommandPool(ctx.device, pool, nullptr);
     gpu::destroyContext(ctx);
     return 0;
