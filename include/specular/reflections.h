@@ -326,7 +326,26 @@ typedef struct SpecularContextDesc {
    * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
    * its size (see "Errors"). */
   VkDeviceSize deviceMemoryBudget;
+
+  /* Work the module skips because a frame does not need it; each rule keeps
+   * the image as it is. SPECULAR_SKIP_* bits set here turn rules off (0: every
+   * rule on), for benchmarks that time a rule and tests that compare with and
+   * without it. (Added after 0.2.0; an older host's structSize ends before it.) */
+  uint32_t disabledSkipRules;
 } SpecularContextDesc;
+
+typedef enum SpecularSkipRule {
+  /* A reflector's own vertices are not solved (it is never drawn in itself). */
+  SPECULAR_SKIP_REFLECTOR_OWN_VERTICES = 1u << 0,
+  /* Instances whose bounding sphere cannot appear in a sphere reflector from
+   * this eye (it lies where the sphere's cap seen from the eye and the cap
+   * seen from the object do not meet) are neither solved nor drawn in it. */
+  SPECULAR_SKIP_HIDDEN_INSTANCES = 1u << 1,
+  /* Solver pipelines are compiled when a frame first needs their variant
+   * (solver, reflector kind, mirror side), not all at context creation. */
+  SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES = 1u << 2,
+  SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
+} SpecularSkipRule;
 
 /* Creates the module's context on the host's device: loads every Vulkan
  * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
@@ -388,6 +407,12 @@ typedef struct SpecularMeshDesc {
   /* VK_TRUE when the mesh is closed (watertight): as a reflector it then
    * hides its own far side (the back-face depth test). */
   VkBool32 closed;
+
+  /* Optional (added after 0.2.0; zero from an older host): a sphere holding
+   * every vertex, object space, for the skipping rules (SpecularSkipRule). A
+   * radius that is 0, negative or not finite: unknown, never skipped. */
+  float boundsCenter[3];
+  float boundsRadius;
 } SpecularMeshDesc;
 
 SpecularResult specularCreateMesh(SpecularContext context, const SpecularMeshDesc* desc,

@@ -198,7 +198,8 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
       if (std::uncaught_exceptions() > 0) destroyContextObjects(*c);
     });
     createStandIns(*c);
-    c->solverPass = spec::reflection::createSolverPass(c->gpu);
+    c->solverPass = spec::reflection::createSolverPass(
+        c->gpu, (c->desc.disabledSkipRules & SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES) != 0);
     c->pipelines = createPipelines(c->gpu.device, c->desc.pipelineCache, c->desc.colorFormat,
                                    c->depthStencilFormat, c->desc.maskSource,
                                    c->desc.allocationCallbacks);

@@ -55,8 +55,10 @@ void checkStream(VkDevice device, const SpecularVertexStream& s, const char* nam
 }
 
 SpecularMeshDesc readMeshDesc(VkDevice device, const SpecularMeshDesc* in) {
-  checkStruct(in, SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(SpecularMeshDesc), "desc");
-  SpecularMeshDesc d = *in;
+  // Version 0.2.0's struct ended before the bounds: read what the host has.
+  checkStruct(in, SPECULAR_STRUCT_TYPE_MESH_DESC, offsetof(SpecularMeshDesc, boundsCenter), "desc");
+  SpecularMeshDesc d{};
+  std::memcpy(&d, in, std::min<size_t>(in->structSize, sizeof(d)));
   if (d.vertexCount == 0) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.vertexCount is 0");
   if (uint64_t(d.firstVertex) + d.vertexCount > UINT32_MAX)
     apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.firstVertex + vertexCount exceeds 2^32 - 1");

@@ -96,6 +96,52 @@ const SpecularMesh_T& liveMesh(const SpecularContext_T& c, SpecularMesh mesh, co
   return *mesh;
 }
 
+// The world bounding sphere of an instance (w 0: unknown).
+glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld) {
+  const SpecularMeshDesc& d = mesh.desc;
+  const glm::vec3 c(d.boundsCenter[0], d.boundsCenter[1], d.boundsCenter[2]);
+  if (!(d.boundsRadius > 0.0f) || !std::isfinite(d.boundsRadius) || !std::isfinite(c.x + c.y + c.z))
+    return glm::vec4(0.0f);
+  const glm::mat3 m(objectToWorld);
+  const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
+  return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
+}
+
+// True when no point of the ball (q, rho) has a reflection in the sphere
+// (centre o, radius R) seen from the eye: P must lie on the cap the eye sees
+// and on the cap the point sees, which are disjoint when the angle between
+// the eye and the point at o exceeds the sum of the caps' angular radii,
+// acos(R / distance) (largest at the ball's far side), and the ball's own
+// angular radius. Inside this lies the cone of the eye's shadow behind the sphere.
+bool cannotAppearInSphere(const glm::vec4& sphere, const glm::vec3& eye, const glm::vec4& ball) {
+  const glm::vec3 o(sphere);
+  const float radius = sphere.w;
+  const glm::vec3 toEye = eye - o, toBall = glm::vec3(ball) - o;
+  const float de = glm::length(toEye), db = glm::length(toBall);
+  if (!(de > radius) || !(db > radius + ball.w)) return false;  // eye inside, or the ball touches the mirror
+  const float between = std::acos(glm::clamp(glm::dot(toEye, toBall) / (de * db), -1.0f, 1.0f));
+  // 1e-3 rad of margin for float rounding in the solver's own tests.
+  return between - std::asin(std::min(1.0f, ball.w / db)) >
+         std::acos(radius / de) + std::acos(radius / (db + ball.w)) + 1e-3f;
+}
+
+// Which instances a reflector solves and draws: all but what the skipping
+// rules prove it cannot show.
+std::vector<uint8_t> solvedInstances(const SpecularContext_T& c, const FramePlan& plan, const PlannedReflector& x) {
+  const SpecularFrameDesc& f = *plan.frame;
+  std::vector<uint8_t> solves(f.instanceCount, 1);
+  if (x.convexSphere.w > 0.0f && !(c.desc.disabledSkipRules & SPECULAR_SKIP_HIDDEN_INSTANCES)) {
+    for (uint32_t i = 0; i < f.instanceCount; ++i) {
+      const glm::vec4 ball = worldBounds(*f.instances[i].mesh, plan.objectToWorld[i]);
+      if (ball.w > 0.0f && cannotAppearInSphere(x.convexSphere, plan.eye, ball)) solves[i] = 0;
+    }
+  }
+  // Never drawn in itself (the compaction and the reflected pass skip it).
+  if (!(c.desc.disabledSkipRules & SPECULAR_SKIP_REFLECTOR_OWN_VERTICES) && x.host->instance < f.instanceCount)
+    solves[x.host->instance] = 0;
+  return solves;
+}
+
 }  // namespace
 
 FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
@@ -138,6 +184,7 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     plan.objectToWorld[i] = matrix(instance.objectToWorld, name + ".objectToWorld");
     if (std::abs(glm::determinant(glm::mat3(plan.objectToWorld[i]))) == 0.0f)
       bad(name + ".objectToWorld is singular");
+    plan.firstVertex.push_back(uint32_t(vertices));
     plan.drawn.push_back(drawEntry(mesh, plan.objectToWorld[i], instance.material,
                                    uint32_t(vertices), uint32_t(indices)));
     vertices += mesh.desc.vertexCount;
@@ -188,6 +235,10 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
       model.clip = transformClipPlane(x.shape->model.clip, x.shape->origin, objectToWorld);
       center = world.center;
       radius = std::max({world.radii.x, world.radii.y, world.radii.z});
+      const float smallest = std::min({world.radii.x, world.radii.y, world.radii.z});
+      // A sphere, or an ellipsoid whose radii are equal in the world.
+      if (x.shape->side == MirrorSide::Outside && smallest >= radius * (1.0f - 1e-5f))
+        x.convexSphere = glm::vec4(center, smallest);
     }
     x.depthScale = std::max(radius, 1e-6f);
     x.onScreen = plan.worldVertices > 0 && sphereOnScreen(plan.viewProjection, center, radius);
@@ -195,6 +246,8 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     const SolverView localView{glm::vec3(x.worldToLocal * glm::vec4(plan.eye, 1.0f)),
                                worldView.pixelsPerRadian};
     x.params = makeSolverParams(model, localView, c.solver, plan.worldVertices);
+    prepareSolverPipeline(c.gpu.device, c.solverPass, x.params);
+    x.solves = solvedInstances(c, plan, x);
   }
 
   plan.lightCount = f.lightCount;

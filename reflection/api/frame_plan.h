@@ -28,6 +28,11 @@ struct PlannedReflector {
   bool cubeMap = false;  // solved in its own space (else in world space)
   bool onScreen = false;
   gpu_shared::SolverParams params{};
+  // Per host instance: 1 when its vertices are solved and its triangles drawn
+  // in this reflector (the skipping rules of SpecularSkipRule decide).
+  std::vector<uint8_t> solves;
+  // A sphere mirror seen from outside: world centre and radius (w 0 otherwise).
+  glm::vec4 convexSphere{0.0f};
   float depthScale = 1.0f;
   uint32_t drawEntry = 0;  // its HostInstance
   VkDescriptorSet computeSet = VK_NULL_HANDLE;
@@ -47,6 +52,7 @@ struct FramePlan {
   uint32_t worldVertices = 0;
   uint32_t indices = 0;
   std::vector<glm::mat4> objectToWorld;        // per host instance
+  std::vector<uint32_t> firstVertex;           // per host instance, world-vertex numbering
   std::vector<gpu_shared::HostInstance> drawn;  // instances, then reflectors
   std::vector<VkDescriptorSet> instanceMeshSets;     // per host instance
   std::vector<VkDescriptorSet> instanceTextureSets;  // per host instance

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/pipeline.h"
@@ -118,10 +120,12 @@ class Recorder {
   // Every instance's vertices into each reflector's space, the solve there,
   // and its answers back to world space.
   void solve() {
+    fillSkipped();
     bindCompute(p_.transform);
     for (const PlannedReflector& x : plan_.reflectors) {
       if (!x.onScreen) continue;
       for (uint32_t i = 0; i < f_.instanceCount; ++i) {
+        if (!x.solves[i]) continue;
         bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
         gpu_shared::HostComputePush push{};
         push.objectToLocal = x.worldToLocal * plan_.objectToWorld[i];
@@ -132,8 +136,14 @@ class Recorder {
       }
     }
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead);
-    for (const PlannedReflector& x : plan_.reflectors)
-      if (x.onScreen) recordSolve(cmd_, c_.solverPass, x.solverSet, x.params);
+    for (const PlannedReflector& x : plan_.reflectors) {
+      if (!x.onScreen) continue;
+      for (const auto& [first, end] : solvedRuns(x)) {
+        gpu_shared::SolverParams params = x.params;
+        params.counts = glm::uvec2(end, first);
+        recordSolve(cmd_, c_.solverPass, x.solverSet, params);
+      }
+    }
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
     bindCompute(p_.resultsToWorld);
     for (const PlannedReflector& x : plan_.reflectors) {
@@ -151,6 +161,43 @@ class Recorder {
                        kStorageRead | VK_ACCESS_2_TRANSFER_READ_BIT);
   }
 
+  uint32_t vertexEnd(uint32_t instance) const {
+    return instance + 1 < f_.instanceCount ? plan_.firstVertex[instance + 1] : plan_.worldVertices;
+  }
+
+  // The world-vertex ranges [first, end) of consecutive solved instances.
+  std::vector<std::pair<uint32_t, uint32_t>> solvedRuns(const PlannedReflector& x) const {
+    std::vector<std::pair<uint32_t, uint32_t>> runs;
+    for (uint32_t i = 0; i < f_.instanceCount; ++i) {
+      if (!x.solves[i] || vertexEnd(i) == plan_.firstVertex[i]) continue;
+      if (!runs.empty() && runs.back().second == plan_.firstVertex[i]) runs.back().second = vertexEnd(i);
+      else runs.emplace_back(plan_.firstVertex[i], vertexEnd(i));
+    }
+    return runs;
+  }
+
+  // The results of vertices a reflector skips read as no reflection: every
+  // 32-bit word of their SolverResult is SPEC_SOLVER_NO_REFLECTION (so status
+  // and iterations are 2, P a denormal near 0) for a host that copies them out.
+  void fillSkipped() {
+    bool filled = false;
+    for (uint32_t r = 0; r < plan_.reflectors.size(); ++r) {
+      const PlannedReflector& x = plan_.reflectors[r];
+      if (!x.onScreen) continue;
+      for (uint32_t i = 0; i < f_.instanceCount; ++i) {
+        if (x.solves[i] || vertexEnd(i) == plan_.firstVertex[i]) continue;
+        constexpr VkDeviceSize kResult = sizeof(gpu_shared::SolverResult);
+        vkCmdFillBuffer(cmd_, slot_.reflectors[r].results.buffer, plan_.firstVertex[i] * kResult,
+                        (vertexEnd(i) - plan_.firstVertex[i]) * kResult, SPEC_SOLVER_NO_REFLECTION);
+        filled = true;
+      }
+    }
+    if (filled)
+      gpu::memoryBarrier(cmd_, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         kCompute | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                         kStorageRead | kStorageWrite | VK_ACCESS_2_TRANSFER_READ_BIT);
+  }
+
   // Per reflector, every other instance's triangles whose vertices converged.
   void compact() {
     for (uint32_t r = 0; r < plan_.reflectors.size(); ++r) {
@@ -164,7 +211,7 @@ class Recorder {
     for (const PlannedReflector& x : plan_.reflectors) {
       if (!x.onScreen) continue;
       for (uint32_t i = 0; i < f_.instanceCount; ++i) {
-        if (i == x.host->instance) continue;  // not in itself
+        if (i == x.host->instance || !x.solves[i]) continue;  // not in itself, nor what it cannot show
         bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
         gpu_shared::HostComputePush push{};
         push.instance = i;
@@ -258,7 +305,7 @@ class Recorder {
     const uint32_t r = uint32_t(&x - plan_.reflectors.data());
     vkCmdBindIndexBuffer(cmd_, slot_.reflectors[r].compacted.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (uint32_t i = 0; i < f_.instanceCount; ++i) {
-      if (i == x.host->instance) continue;
+      if (i == x.host->instance || !x.solves[i]) continue;
       bindDrawSets(x, plan_.instanceMeshSets[i], plan_.instanceTextureSets[i]);
       vkCmdDrawIndexedIndirect(cmd_, slot_.reflectors[r].commands.buffer,
                                i * sizeof(VkDrawIndexedIndirectCommand), 1,
@@ -364,14 +411,20 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     slot.worldVertexCount = plan.worldVertices;
     slot.onScreen.assign(plan.reflectors.size(), false);
     uint32_t onScreen = 0;
+    uint64_t solved = 0;
     for (size_t r = 0; r < plan.reflectors.size(); ++r) {
-      slot.onScreen[r] = plan.reflectors[r].onScreen;
-      onScreen += plan.reflectors[r].onScreen ? 1 : 0;
+      const PlannedReflector& x = plan.reflectors[r];
+      slot.onScreen[r] = x.onScreen;
+      onScreen += x.onScreen ? 1 : 0;
+      for (uint32_t i = 0; x.onScreen && i < plan.firstVertex.size(); ++i) {
+        const uint32_t end = i + 1 < plan.firstVertex.size() ? plan.firstVertex[i + 1] : plan.worldVertices;
+        if (x.solves[i]) solved += end - plan.firstVertex[i];
+      }
     }
     slot.recorded = true;
     if (stats) {
       stats->reflectorsOnScreen = onScreen;
-      stats->solvedVertices = onScreen * plan.worldVertices;
+      stats->solvedVertices = uint32_t(std::min<uint64_t>(solved, UINT32_MAX));
       if (stats->structSize >= sizeof(SpecularFrameStats)) writeMemoryStats(*context, *stats);
     }
   });

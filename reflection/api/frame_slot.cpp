@@ -111,7 +111,8 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
     ensureBuffer(ctx, r.local, VkDeviceSize(needs.worldVertices) * sizeof(glm::vec4), kStorage,
                  kDevice, reflector + "local positions" + vertices);
     ensureBuffer(ctx, r.results,
-                 VkDeviceSize(needs.worldVertices) * sizeof(gpu_shared::SolverResult), kStorage,
+                 VkDeviceSize(needs.worldVertices) * sizeof(gpu_shared::SolverResult),
+                 kStorage | VK_BUFFER_USAGE_TRANSFER_DST_BIT,  // skipped ranges are filled
                  kDevice, reflector + "solver results" + vertices);
     ensureBuffer(ctx, r.commands,
                  VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand),

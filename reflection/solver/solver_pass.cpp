@@ -30,9 +30,14 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule
                                     callbacks);
 }
 
+void checkKinds(const gpu_shared::SolverParams& params) {
+  if (params.kinds.x > SPEC_SOLVER_RH06 || params.kinds.y > SPEC_REFLECTOR_CUBE_MAP || params.kinds.z > SPEC_MIRROR_INSIDE)
+    fail("solver pass", "unknown solver, reflector or mirror kind in SolverParams");
+}
+
 }  // namespace
 
-SolverPass createSolverPass(const gpu::Context& ctx) {
+SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll) {
   const VkDevice device = ctx.device;
   SolverPass pass;
   const VkAllocationCallbacks* cb = pass.callbacks = ctx.allocationCallbacks;
@@ -46,6 +51,8 @@ SolverPass createSolverPass(const gpu::Context& ctx) {
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu_shared::SolverParams)};
   pass.analyticLayout = gpu::createPipelineLayout(device, std::span(&pass.analyticSetLayout, 1), std::span(&push, 1), cb);
   pass.cubeMapLayout = gpu::createPipelineLayout(device, std::span(&pass.cubeMapSetLayout, 1), std::span(&push, 1), cb);
+  pass.maxGroupsPerDispatch = ctx.properties.limits.maxComputeWorkGroupCount[0];
+  if (!compileAll) return pass;
   VkShaderModule analytic = gpu::createShaderModule(device, spv_solver_analytic_comp, cb);
   VkShaderModule cubeMap = gpu::createShaderModule(device, spv_solver_cube_map_comp, cb);
   for (uint32_t solver = 0; solver < 2; ++solver) {
@@ -60,15 +67,32 @@ SolverPass createSolverPass(const gpu::Context& ctx) {
   }
   vkDestroyShaderModule(device, analytic, cb);  // the pipelines keep what they need
   vkDestroyShaderModule(device, cubeMap, cb);
-  pass.maxGroupsPerDispatch = ctx.properties.limits.maxComputeWorkGroupCount[0];
   return pass;
+}
+
+void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::SolverParams& params) {
+  checkKinds(params);
+  VkPipeline& pipeline = pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z];
+  if (pipeline) return;
+  const bool cube = params.kinds.y == SPEC_REFLECTOR_CUBE_MAP;
+  const VkShaderModule module = cube ? gpu::createShaderModule(device, spv_solver_cube_map_comp, pass.callbacks)
+                                     : gpu::createShaderModule(device, spv_solver_analytic_comp, pass.callbacks);
+  try {
+    pipeline = makePipeline(device, cube ? pass.cubeMapLayout : pass.analyticLayout, module, params.kinds.x,
+                            params.kinds.y, params.kinds.z, pass.callbacks);
+  } catch (...) {
+    vkDestroyShaderModule(device, module, pass.callbacks);
+    throw;
+  }
+  vkDestroyShaderModule(device, module, pass.callbacks);
 }
 
 void destroySolverPass(VkDevice device, SolverPass& pass) {
   const VkAllocationCallbacks* cb = pass.callbacks;
   for (auto& bySolver : pass.pipelines) {
     for (auto& byReflector : bySolver) {
-      for (VkPipeline pipeline : byReflector) vkDestroyPipeline(device, pipeline, cb);
+      for (VkPipeline pipeline : byReflector)
+        if (pipeline) vkDestroyPipeline(device, pipeline, cb);
     }
   }
   vkDestroyPipelineLayout(device, pass.analyticLayout, cb);
@@ -126,14 +150,15 @@ void recordSolve(VkCommandBuffer cmd, const SolverPass& pass, const SolverBindin
   if (cube != bindings.cubeMap)
     fail("solver pass", cube ? "a cube-map reflector needs bindings with a cube map"
                              : "an analytic reflector needs bindings without a cube map");
-  if (params.kinds.x > SPEC_SOLVER_RH06 || params.kinds.y > SPEC_REFLECTOR_CUBE_MAP || params.kinds.z > SPEC_MIRROR_INSIDE)
-    fail("solver pass", "unknown solver, reflector or mirror kind in SolverParams");
+  checkKinds(params);
+  const VkPipeline pipeline = pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z];
+  if (!pipeline) fail("solver pass", "the variant of SolverParams was not compiled (prepareSolverPipeline)");
   const VkPipelineLayout layout = cube ? pass.cubeMapLayout : pass.analyticLayout;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z]);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &bindings.set, 0, nullptr);
   const uint32_t count = params.counts.x;
   const uint32_t verticesPerDispatch = pass.maxGroupsPerDispatch * kLocalSize;
-  for (uint32_t first = 0; first < count; first += verticesPerDispatch) {
+  for (uint32_t first = params.counts.y; first < count; first += verticesPerDispatch) {
     gpu_shared::SolverParams chunk = params;
     chunk.counts.y = first;
     vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(chunk), &chunk);

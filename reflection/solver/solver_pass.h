@@ -37,8 +37,15 @@ struct SolverPass {
   const VkAllocationCallbacks* callbacks = nullptr;  // the context's, for every object above
 };
 
-SolverPass createSolverPass(const gpu::Context& ctx);
+// `compileAll`: every variant now (about 5-11 ms each on lavapipe); false:
+// none until prepareSolverPipeline asks for one (a frame uses one or two of
+// the twelve).
+SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll = true);
 void destroySolverPass(VkDevice device, SolverPass& pass);
+
+// Compiles the variant `params` selects when the pass lacks it. Throws
+// spec::Error for unknown kinds.
+void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::SolverParams& params);
 
 // The reflector's cube map on the GPU: RGBA32F, linear filtering, clamped. Its
 // sampler is created with the image's allocation callbacks.
@@ -67,7 +74,8 @@ VkDescriptorPool createSolverDescriptorPool(VkDevice device, uint32_t maxBinding
 SolverBindings bindSolverBuffers(VkDevice device, const SolverPass& pass, VkDescriptorPool pool,
                                  VkBuffer vertices, VkBuffer results, const GpuReflectorCubeMap* cube = nullptr);
 
-// Records the dispatches for params.counts.x vertices (split when a dispatch
+// Records the dispatches for vertices params.counts.y .. params.counts.x - 1
+// (makeSolverParams: all of them; split when a dispatch
 // would exceed the device's group-count limit). Throws spec::Error when the
 // bindings do not match the reflector kind of `params`.
 void recordSolve(VkCommandBuffer cmd, const SolverPass& pass, const SolverBindings& bindings,

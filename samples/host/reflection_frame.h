@@ -55,6 +55,8 @@ struct ReflectionRenderOptions {
   // Exact: copy the solver's results back every frame (ReflectionFrame::solves);
   // off for timing, where the copy would be counted.
   bool keepSolverResults = true;
+  // Exact: SPECULAR_SKIP_* rules turned off (to time them or test without them).
+  uint32_t disabledSkipRules = 0;
 };
 
 struct ReflectorSolve {

@@ -1,5 +1,6 @@
 #include "samples/host/render_host.h"
 
+#include <algorithm>
 #include <cstring>
 #include <mutex>
 #include <string>
@@ -57,8 +58,23 @@ SpecularMaterial material(const render::GpuScene& gpuScene, uint32_t index) {
   return out;
 }
 
+// The centre of the mesh's box and the farthest vertex from it.
+void storeBoundingSphere(const scene::Mesh& mesh, SpecularMeshDesc& desc) {
+  if (mesh.vertices.empty()) return;
+  glm::vec3 lo(mesh.vertices[0].position), hi = lo;
+  for (const scene::Vertex& v : mesh.vertices) {
+    lo = glm::min(lo, v.position);
+    hi = glm::max(hi, v.position);
+  }
+  const glm::vec3 center = 0.5f * (lo + hi);
+  float radius = 0.0f;
+  for (const scene::Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(v.position - center));
+  for (int i = 0; i < 3; ++i) desc.boundsCenter[i] = center[i];
+  desc.boundsRadius = radius * (1.0f + 1e-5f);  // float rounding of the lengths
+}
+
 SpecularMesh registerMesh(SpecularContext context, const render::GpuScene& gpuScene,
-                          const render::MeshRange& range) {
+                          const render::MeshRange& range, const scene::Mesh& sceneMesh) {
   SpecularMeshDesc desc{SPECULAR_STRUCT_TYPE_MESH_DESC, sizeof(SpecularMeshDesc)};
   desc.firstVertex = range.firstVertex;
   desc.vertexCount = range.vertexCount;
@@ -72,6 +88,7 @@ SpecularMesh registerMesh(SpecularContext context, const render::GpuScene& gpuSc
   desc.indexType = VK_INDEX_TYPE_UINT32;
   desc.indexCount = range.indexCount;
   desc.closed = range.closed ? VK_TRUE : VK_FALSE;
+  storeBoundingSphere(sceneMesh, desc);
   SpecularMesh mesh = nullptr;
   check(specularCreateMesh(context, &desc, &mesh), "specularCreateMesh");
   return mesh;
@@ -173,11 +190,15 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
   desc.solver = options.solver;
   desc.maxIterations = options.maxIterations;
   desc.tolerancePixels = options.tolerancePixels;
+  desc.disabledSkipRules = options.disabledSkipRules;
   desc.log = captureLog;
   check(specularCreateContext(&desc, &host.context), "specularCreateContext");
   try {
-    for (const render::MeshRange& range : gpuScene.meshes)
-      host.meshes.push_back(range.indexCount > 0 ? registerMesh(host.context, gpuScene, range) : nullptr);
+    for (size_t m = 0; m < gpuScene.meshes.size(); ++m) {
+      const render::MeshRange& range = gpuScene.meshes[m];
+      host.meshes.push_back(range.indexCount > 0 ? registerMesh(host.context, gpuScene, range, scene.meshes.at(m))
+                                                 : nullptr);
+    }
     for (uint32_t i = 0; i < scene.instances.size(); ++i) {
       SpecularInstance instance{};
       instance.mesh = host.meshes[scene.instances[i].mesh];

@@ -43,6 +43,7 @@ struct RenderHostOptions {
   // empty: every reflector the scene marks, an analytic one clipped to its
   // mesh's bounds. A setup's CPU cube map is not used, only its face size.
   std::vector<reflection::ReflectorSetup> reflectors;
+  uint32_t disabledSkipRules = 0;  // SPECULAR_SKIP_* bits (SpecularContextDesc)
 };
 
 struct RenderHost {

@@ -9,6 +9,7 @@ specular_add_test(specular_api_tests
     api_mesh_reflector_test.cpp
     composite_test.cpp
     api_requirements_test.cpp
+    api_skip_rules_test.cpp
     api_test_host.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
   LIBS specular_render_host specular_reflection_frame specular_reference specular_image
