@@ -159,8 +159,21 @@ void destroyForwardPass(VkDevice device, ForwardPass& pass) {
   pass = ForwardPass{};
 }
 
-void recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuScene& scene,
-                       FrameTargets& targets, const gpu_shared::FrameData& frame) {
+bool boxMayBeVisible(const glm::mat4& viewProjection, const WorldBounds& box) {
+  if (box.lo.x > box.hi.x) return false;  // an empty mesh
+  const glm::mat4 t = glm::transpose(viewProjection);
+  const glm::vec4 planes[] = {t[3] + t[0], t[3] - t[0], t[3] + t[1], t[3] - t[1], t[2], t[3] - t[2]};
+  for (const glm::vec4& plane : planes) {
+    // The box corner farthest along the plane's normal.
+    const glm::vec3 corner(plane.x >= 0.0f ? box.hi.x : box.lo.x, plane.y >= 0.0f ? box.hi.y : box.lo.y,
+                           plane.z >= 0.0f ? box.hi.z : box.lo.z);
+    if (glm::dot(glm::vec3(plane), corner) + plane.w < 0.0f) return false;
+  }
+  return true;
+}
+
+uint32_t recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuScene& scene,
+                           FrameTargets& targets, const gpu_shared::FrameData& frame) {
   // "frame targets: discard -> attachments" (waits for their previous readers).
   const VkImageMemoryBarrier2 toAttachments[] = {
       discardTo(targets.color, targets.colorUse, gpu::image_use::ColorAttachment),
@@ -193,6 +206,7 @@ void recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuSc
   rendering.pStencilAttachment = &depthStencil;
   vkCmdBeginRendering(cmd, &rendering);
 
+  uint32_t drawn = 0;
   if (!pass.draws.empty()) {
     gpu::setViewportAndScissor(cmd, targets.extent);
     vkCmdPushConstants(cmd, pass.pipelineLayout, kBothStages, 0, sizeof(frame), &frame);
@@ -204,6 +218,9 @@ void recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuSc
     vkCmdBindIndexBuffer(cmd, scene.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
     uint32_t boundVariant = ~0u, boundMaterial = ~0u;
     for (const ForwardDraw& draw : frontToBack(pass.draws, scene, glm::vec3(frame.eye))) {
+      if (pass.cullOutsideView && !boxMayBeVisible(frame.viewProjection, scene.instanceBounds[draw.instance]))
+        continue;
+      ++drawn;
       if (draw.variant != boundVariant) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipelines[draw.variant]);
         boundVariant = draw.variant;
@@ -218,6 +235,7 @@ void recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuSc
     }
   }
   vkCmdEndRendering(cmd);
+  return drawn;
 }
 
 }  // namespace spec::render

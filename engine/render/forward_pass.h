@@ -40,6 +40,9 @@ struct ForwardPass {
   // created, the rest stay null.
   std::array<VkPipeline, 4> pipelines{};
   std::vector<ForwardDraw> draws;  // one per instance with triangles
+  // Instances whose world bounds lie wholly outside the view frustum are not
+  // drawn (RendererOptions::cullOutsideView).
+  bool cullOutsideView = true;
 };
 
 ForwardPass createForwardPass(const gpu::Context& ctx, const GpuScene& scene,
@@ -52,7 +55,12 @@ void destroyForwardPass(VkDevice device, ForwardPass& pass);
 // drawn already (recordShadowPass). Instances are drawn roughly front to back
 // (by the far side of their bounds from the eye) so early depth tests skip
 // most hidden fragments: lavapipe pays for every fragment it shades.
-void recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuScene& scene,
-                       FrameTargets& targets, const gpu_shared::FrameData& frame);
+// Returns the number of instances drawn.
+uint32_t recordForwardPass(VkCommandBuffer cmd, const ForwardPass& pass, const GpuScene& scene,
+                           FrameTargets& targets, const gpu_shared::FrameData& frame);
+
+// False when the box lies wholly outside one clip plane of `viewProjection`
+// (Vulkan clip space, 0 <= z <= w); true when it may be seen.
+bool boxMayBeVisible(const glm::mat4& viewProjection, const WorldBounds& box);
 
 }  // namespace spec::render

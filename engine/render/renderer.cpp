@@ -57,6 +57,7 @@ Renderer createRenderer(const gpu::Context& ctx, VkCommandPool pool, const GpuSc
   renderer.targets = createFrameTargets(ctx, width, height);
   renderer.shadowPass = createShadowPass(ctx, pool, scene, options.shadows);
   renderer.forwardPass = createForwardPass(ctx, scene, renderer.shadowPass);
+  renderer.forwardPass.cullOutsideView = options.cullOutsideView;
   if (ctx.timestampValidBits != 0)
     renderer.timestamps = gpu::createTimestampQueries(ctx, kMaxTimedPasses);
   cleanup.dismiss();
@@ -106,7 +107,7 @@ void recordFrame(VkCommandBuffer cmd, Renderer& renderer, const scene::Camera& c
   }
   {
     TimedPass timed(cmd, renderer.timestamps, "forward");
-    recordForwardPass(cmd, renderer.forwardPass, scene, renderer.targets, frame);
+    renderer.forwardDraws = recordForwardPass(cmd, renderer.forwardPass, scene, renderer.targets, frame);
   }
   if (!hooks.empty()) {
     TimedPass timed(cmd, renderer.timestamps, "hooks");

@@ -37,6 +37,8 @@ struct RendererOptions {
   // first recorded frame only (which must then be submitted before later
   // frames run); true redraws them every frame, e.g. to time them.
   bool redrawShadowsEveryFrame = false;
+  // The forward pass skips instances whose bounds lie outside the view frustum.
+  bool cullOutsideView = true;
 };
 
 struct Renderer {
@@ -47,6 +49,7 @@ struct Renderer {
   gpu::TimestampQueries timestamps;  // pool is null when the queue has no timestamps
   RendererOptions options;
   bool shadowsDrawn = false;  // by a frame already recorded
+  uint32_t forwardDraws = 0;  // instances the last recorded forward pass drew
 };
 
 // Throws spec::Error for a zero size or bad shadow settings.

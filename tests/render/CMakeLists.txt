@@ -1,5 +1,6 @@
 specular_add_test(specular_render_tests
   SOURCES
+    forward_culling_test.cpp
     frame_hooks_test.cpp
     instance_id_test.cpp
     known_answer_test.cpp
