@@ -1,10 +1,24 @@
+# The `specular bench` suite (time against error, per-pass cost, scaling,
+# skipping rules on and off): a library the tool links.
+add_library(specular_bench_suite STATIC
+  bench_cloud.cpp
+  bench_results.cpp
+  bench_scenes.cpp
+  bench_stats.cpp
+  bench_suite.cpp
+  cloud_solve.cpp
+  image_error.cpp
+  split_frame.cpp
+)
+target_link_libraries(specular_bench_suite PUBLIC
+  specular_reflection_frame specular_reference specular_solver specular_scene specular_image specular_gpu
+  nlohmann_json::nlohmann_json)
+target_include_directories(specular_bench_suite PUBLIC ${PROJECT_SOURCE_DIR})
+
 # build/bin/specular_bench: Google Benchmark of the reflection solver, the CPU
 # twin per vertex and the GPU dispatch (timestamps and wall time).
-add_executable(specular_bench
-  solver_bench.cpp
-  bench_cloud.cpp
-)
-target_link_libraries(specular_bench PRIVATE specular_solver specular_gpu benchmark::benchmark)
+add_executable(specular_bench solver_bench.cpp)
+target_link_libraries(specular_bench PRIVATE specular_bench_suite benchmark::benchmark)
 
 # build/bin/specular_api_timing: the exact method's frame time through the
 # public API, one and two frames in flight, objects still and moving.

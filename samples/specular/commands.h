@@ -8,5 +8,6 @@ namespace spec::cli {
 int runRender(const std::vector<std::string>& args);
 int runSolve(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
 
 }  // namespace spec::cli

@@ -1,0 +1,107 @@
+#include "samples/bench/bench_scenes.h"
+
+#include <cmath>
+#include <random>
+
+#include "engine/scene/procedural.h"
+#include "engine/scene/scene_builder.h"
+
+namespace spec::bench {
+namespace {
+
+constexpr float kMirrorRadius = 1.0f;
+constexpr float kObjectRadius = 0.12f;
+const glm::vec3 kEye(0.0f, 0.5f, 6.0f);
+
+glm::vec3 randomDirection(std::mt19937& random) {
+  std::normal_distribution<float> gaussian;
+  return glm::normalize(glm::vec3(gaussian(random), gaussian(random), gaussian(random)));
+}
+
+// True when no point of the ball (q, rho) has a reflection in the mirror seen
+// from the eye: the caps of the sphere the eye and the point see are disjoint
+// (the angle between them at the centre exceeds the sum of the caps' angular
+// radii, acos(R / distance), largest at the ball's far side).
+bool inShadow(glm::vec3 q, float rho) {
+  const float dq = glm::length(q);
+  const float de = glm::length(kEye);
+  if (dq <= kMirrorRadius + rho) return false;
+  const float between = std::acos(glm::clamp(glm::dot(q / dq, kEye / de), -1.0f, 1.0f));
+  return between - std::asin(rho / dq) >
+         std::acos(kMirrorRadius / de) + std::acos(kMirrorRadius / (dq + rho));
+}
+
+glm::vec3 aroundPosition(std::mt19937& random) {
+  std::uniform_real_distribution<float> radius(1.6f, 4.0f);
+  return radius(random) * randomDirection(random);
+}
+
+glm::vec3 shadowPosition(std::mt19937& random) {
+  // Behind the mirror, within a narrow cone about the line from the eye
+  // through its centre, kept only where the test above proves it hidden.
+  std::uniform_real_distribution<float> distance(1.8f, 4.0f), spread(-0.5f, 0.5f);
+  const glm::vec3 back = -glm::normalize(kEye);
+  for (;;) {
+    const glm::vec3 side = glm::normalize(glm::cross(back, glm::vec3(0, 1, 0)));
+    const glm::vec3 up = glm::cross(side, back);
+    const float d = distance(random);
+    const glm::vec3 q = d * back + d * 0.25f * (spread(random) * side + spread(random) * up);
+    if (inShadow(q, kObjectRadius)) return q;
+  }
+}
+
+glm::vec3 behindCameraPosition(std::mt19937& random) {
+  // Behind the eye (z > 6.5) or far beside the view (|x| > 6 at the mirror's depth).
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), behind(6.5f, 10.0f), beside(6.5f, 9.0f);
+  if (unit(random) < 0.0f) return {3.0f * unit(random), 0.5f + 2.0f * unit(random), behind(random)};
+  return {(unit(random) < 0.0f ? -1.0f : 1.0f) * beside(random), 0.5f + 2.0f * unit(random), 2.0f * unit(random)};
+}
+
+}  // namespace
+
+const char* cloudLayoutName(CloudLayout layout) {
+  switch (layout) {
+    case CloudLayout::Around: return "around";
+    case CloudLayout::ShadowCone: return "shadow cone";
+    case CloudLayout::BehindCamera: return "behind camera";
+  }
+  return "unknown";
+}
+
+scene::Scene makeScalingScene(uint64_t vertices, CloudLayout layout) {
+  scene::Scene scene;
+  const uint32_t mirror = scene::addMaterial(scene, "mirror", glm::vec3(0.95f), 1.0f, 0.0f);
+  const uint32_t paint = scene::addMaterial(scene, "paint", {0.8f, 0.35f, 0.1f}, 0.0f, 0.6f);
+  scene::Instance& sphere = scene::addInstance(
+      scene, "mirror sphere", scene::addMesh(scene, scene::makeUvSphere(kMirrorRadius, 64, 32), "mirror"),
+      mirror, glm::mat4(1.0f));
+  sphere.reflector = scene::Reflector{scene::ReflectorShape::Sphere, glm::vec3(0.0f)};
+  const uint32_t object = scene::addMesh(scene, scene::makeUvSphere(kObjectRadius, 31, 31), "object");
+  const uint64_t perObject = scene.meshes[object].vertices.size();
+  const uint64_t objects = std::max<uint64_t>(1, (vertices + perObject / 2) / perObject);
+  std::mt19937 random(uint32_t(7 + vertices));
+  for (uint64_t i = 0; i < objects; ++i) {
+    const bool hidden = layout != CloudLayout::Around && i % 10 != 0;
+    const glm::vec3 at = !hidden ? aroundPosition(random)
+                         : layout == CloudLayout::ShadowCone ? shadowPosition(random)
+                                                             : behindCameraPosition(random);
+    scene::addInstance(scene, "object " + std::to_string(i), object, paint, scene::translation(at));
+  }
+  scene::Light sun;
+  sun.name = "sun";
+  sun.type = scene::LightType::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.4f));
+  sun.intensity = 2.0f;
+  scene.lights.push_back(sun);
+  scene::Camera camera;
+  camera.name = "bench";
+  camera.eye = kEye;
+  camera.target = glm::vec3(0.0f);
+  camera.yfovDegrees = 45.0f;
+  camera.znear = 0.1f;
+  camera.zfar = 30.0f;
+  scene.cameras.push_back(camera);
+  return scene;
+}
+
+}  // namespace spec::bench

@@ -1,0 +1,23 @@
+#pragma once
+// The scaling workload: a mirror sphere (radius 1 at the origin, shape Sphere)
+// seen from the eye at (0, 0.5, 6), and objects of about 1k vertices each
+// (UV spheres of radius 0.12) placed at random, so a scene's vertex count is
+// chosen in steps of about 1k. Where the objects go:
+#include <cstdint>
+
+#include "engine/scene/scene.h"
+
+namespace spec::bench {
+
+enum class CloudLayout {
+  Around,        // in a shell of radius 1.6..4 around the mirror
+  ShadowCone,    // 90% behind the mirror inside the eye's shadow, where it shows nothing
+  BehindCamera,  // 90% behind the camera or beside it, outside the view
+};
+const char* cloudLayoutName(CloudLayout layout);
+
+// About `vertices` vertices in objects (at least one object), a directional
+// light, cameras[0] the benchmark's eye. Deterministic for a layout and count.
+scene::Scene makeScalingScene(uint64_t vertices, CloudLayout layout);
+
+}  // namespace spec::bench

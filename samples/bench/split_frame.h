@@ -1,0 +1,29 @@
+#pragma once
+// One frame of a ReflectionRenderer with every pass in a submission of its own
+// (forward, the method's reflections, readback), each timed by the wall clock
+// around submit and wait. On lavapipe a timestamp pair inside one submission
+// does not bound a pass: compute runs on the submitting thread while
+// timestamps are taken in the rasterizer's queue, so a 26 ms solve read
+// 0.2 ms (measured 2026-12-15). The waited submissions cost a little
+// overlap between passes, so their sum exceeds the one-submission frame's
+// wall time a little; the frame's own time is measured separately. Each pass
+// is counted once: the reflections pass holds all of the method's work.
+#include <string>
+#include <vector>
+
+#include "engine/scene/scene.h"
+#include "samples/host/reflection_frame.h"
+
+namespace spec::bench {
+
+struct PassWall {
+  std::string name;  // "forward", "reflections", "readback"
+  double milliseconds = 0.0;
+};
+
+// The shadow maps are static (RendererOptions): they must have been drawn by
+// an earlier frame of `renderer` (a warm-up renderReflectionFrame).
+std::vector<PassWall> timeSplitFrame(const gpu::Context& ctx, VkCommandPool pool,
+                                     reflection::ReflectionRenderer& renderer, const scene::Camera& camera);
+
+}  // namespace spec::bench
