@@ -13,6 +13,7 @@
 #include "reflection/api/host_instance.h"
 #include "engine/base/error.h"
 #include "reflection/shape/ellipsoid_transform.h"
+#include "reflection/shape/sphere_shadow.h"
 #include "reflection/solver/reflector_model.h"
 #include "shared/render_types.h"
 #include "shared/shading.h"
@@ -107,23 +108,9 @@ glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld
   return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
 }
 
-// True when no point of the ball (q, rho) has a reflection in the sphere
-// (centre o, radius R) seen from the eye: P must lie on the cap the eye sees
-// and on the cap the point sees, which are disjoint when the angle between
-// the eye and the point at o exceeds the sum of the caps' angular radii,
-// acos(R / distance) (largest at the ball's far side), and the ball's own
-// angular radius. Inside this lies the cone of the eye's shadow behind the sphere.
-bool cannotAppearInSphere(const glm::vec4& sphere, const glm::vec3& eye, const glm::vec4& ball) {
-  const glm::vec3 o(sphere);
-  const float radius = sphere.w;
-  const glm::vec3 toEye = eye - o, toBall = glm::vec3(ball) - o;
-  const float de = glm::length(toEye), db = glm::length(toBall);
-  if (!(de > radius) || !(db > radius + ball.w)) return false;  // eye inside, or the ball touches the mirror
-  const float between = std::acos(glm::clamp(glm::dot(toEye, toBall) / (de * db), -1.0f, 1.0f));
-  // 1e-3 rad of margin for float rounding in the solver's own tests.
-  return between - std::asin(std::min(1.0f, ball.w / db)) >
-         std::acos(radius / de) + std::acos(radius / (db + ball.w)) + 1e-3f;
-}
+// Radians to spare in the hidden-instance test, for float rounding in the
+// solver's own facing tests near the caps' rims.
+constexpr float kHiddenMargin = 1e-3f;
 
 // Which instances a reflector solves and draws: all but what the skipping
 // rules prove it cannot show.
@@ -133,7 +120,7 @@ std::vector<uint8_t> solvedInstances(const SpecularContext_T& c, const FramePlan
   if (x.convexSphere.w > 0.0f && !(c.desc.disabledSkipRules & SPECULAR_SKIP_HIDDEN_INSTANCES)) {
     for (uint32_t i = 0; i < f.instanceCount; ++i) {
       const glm::vec4 ball = worldBounds(*f.instances[i].mesh, plan.objectToWorld[i]);
-      if (ball.w > 0.0f && cannotAppearInSphere(x.convexSphere, plan.eye, ball)) solves[i] = 0;
+      if (ball.w > 0.0f && ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) solves[i] = 0;
     }
   }
   // Never drawn in itself (the compaction and the reflected pass skip it).

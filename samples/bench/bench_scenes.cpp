@@ -1,10 +1,10 @@
 #include "samples/bench/bench_scenes.h"
 
-#include <cmath>
 #include <random>
 
 #include "engine/scene/procedural.h"
 #include "engine/scene/scene_builder.h"
+#include "reflection/shape/sphere_shadow.h"
 
 namespace spec::bench {
 namespace {
@@ -18,17 +18,8 @@ glm::vec3 randomDirection(std::mt19937& random) {
   return glm::normalize(glm::vec3(gaussian(random), gaussian(random), gaussian(random)));
 }
 
-// True when no point of the ball (q, rho) has a reflection in the mirror seen
-// from the eye: the caps of the sphere the eye and the point see are disjoint
-// (the angle between them at the centre exceeds the sum of the caps' angular
-// radii, acos(R / distance), largest at the ball's far side).
 bool inShadow(glm::vec3 q, float rho) {
-  const float dq = glm::length(q);
-  const float de = glm::length(kEye);
-  if (dq <= kMirrorRadius + rho) return false;
-  const float between = std::acos(glm::clamp(glm::dot(q / dq, kEye / de), -1.0f, 1.0f));
-  return between - std::asin(rho / dq) >
-         std::acos(kMirrorRadius / de) + std::acos(kMirrorRadius / (dq + rho));
+  return reflection::ballHiddenFromSphere(glm::vec4(0.0f, 0.0f, 0.0f, kMirrorRadius), kEye, glm::vec4(q, rho));
 }
 
 glm::vec3 aroundPosition(std::mt19937& random) {
