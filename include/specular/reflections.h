@@ -554,6 +554,8 @@ typedef struct SpecularShadowMaps {
   const SpecularLightShadow* lightShadows; /* one per light (lightCount) */
 } SpecularShadowMaps;
 
+typedef void (*PFN_specularPassRecorded)(void* userData, const char* pass, VkCommandBuffer commandBuffer);
+
 typedef struct SpecularFrameDesc {
   SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_FRAME_DESC */
   uint32_t structSize;
@@ -587,6 +589,18 @@ typedef struct SpecularFrameDesc {
    * compaction done, end. */
   VkQueryPool timestampPool;
   uint32_t firstTimestamp;
+
+  /* Optional (added after 0.2.0; zero from an older host): called after each
+   * of the module's passes is recorded, with the pass's name ("solve",
+   * "compact", then per reflector on screen "back faces", "reflected scene",
+   * "composite") and the frame's commandBuffer. A benchmarking host may end,
+   * submit and wait for commandBuffer there and begin it again (from a pool
+   * that allows the reset), so that the wall time of each waited submission
+   * bounds one pass, on drivers whose timestamps inside one submission cannot
+   * (lavapipe runs compute on the submitting thread and takes its timestamps
+   * in the rasterizer's queue). Null: not called. */
+  PFN_specularPassRecorded passRecorded;
+  void* passRecordedUserData;
 } SpecularFrameDesc;
 
 #define SPECULAR_TIMESTAMP_COUNT 4u

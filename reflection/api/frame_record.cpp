@@ -63,13 +63,18 @@ class Recorder {
     if (any) {
       solve();
       timestamp(1, kCompute);
+      recorded("solve");
       compact();
       timestamp(2, kCompute);
+      recorded("compact");
       for (const PlannedReflector& x : plan_.reflectors) {
         if (!x.onScreen) continue;
         backFaces(x);
+        recorded("back faces");
         reflectedScene(x);
+        recorded("reflected scene");
         composite(x);
+        recorded("composite");
       }
     } else {
       timestamp(1, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
@@ -79,6 +84,10 @@ class Recorder {
   }
 
  private:
+  void recorded(const char* pass) {
+    if (f_.passRecorded) f_.passRecorded(f_.passRecordedUserData, pass, cmd_);
+  }
+
   void timestamp(uint32_t index, VkPipelineStageFlags2 stage) {
     if (f_.timestampPool) vkCmdWriteTimestamp2(cmd_, stage, f_.timestampPool, f_.firstTimestamp + index);
   }
@@ -400,10 +409,13 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
   if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
   return guarded(context->desc.log, context->desc.logUserData, "specularRecordFrame", [&] {
     if (!commandBuffer) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer is null");
-    checkStruct(frame, SPECULAR_STRUCT_TYPE_FRAME_DESC, sizeof(SpecularFrameDesc), "frame");
+    // Version 0.2.0's struct ended before passRecorded: read what the host has.
+    checkStruct(frame, SPECULAR_STRUCT_TYPE_FRAME_DESC, offsetof(SpecularFrameDesc, passRecorded), "frame");
     if (stats)
       checkStruct(stats, SPECULAR_STRUCT_TYPE_FRAME_STATS, kFrameStatsSize01, "stats");
-    FramePlan plan = planFrame(*context, *frame);
+    SpecularFrameDesc desc{};
+    std::memcpy(&desc, frame, std::min<size_t>(frame->structSize, sizeof(desc)));
+    FramePlan plan = planFrame(*context, desc);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
     Recorder(*context, plan, commandBuffer).record();

@@ -6,8 +6,12 @@
 // timestamps are taken in the rasterizer's queue, so a 26 ms solve read
 // 0.2 ms (measured 2026-12-15). The waited submissions cost a little
 // overlap between passes, so their sum exceeds the one-submission frame's
-// wall time a little; the frame's own time is measured separately. Each pass
-// is counted once: the reflections pass holds all of the method's work.
+// wall time a little; the frame's own time is measured separately. The
+// exact method's module splits its own passes too (SpecularFrameDesc::
+// passRecorded): "module solve", "module compact", "module back faces",
+// "module reflected scene", "module composite", "module hand-back", each a
+// sum over the reflectors; "reflections" is their total, so a total over
+// forward, reflections and readback counts every pass once.
 #include <string>
 #include <vector>
 

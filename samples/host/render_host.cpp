@@ -269,6 +269,8 @@ SpecularFrameDesc renderHostFrame(const RenderHost& host, const render::Renderer
   frame.reflectorCount = uint32_t(host.reflectors.size());
   frame.lights = host.lights.data();
   frame.lightCount = uint32_t(host.lights.size());
+  frame.passRecorded = host.passRecorded;
+  frame.passRecordedUserData = host.passRecordedUserData;
   if (!host.layerMatrices.empty()) {
     frame.shadows.depthArrayView = renderer.shadowPass.depth.view;
     frame.shadows.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;

@@ -57,6 +57,9 @@ struct RenderHost {
   std::vector<float> layerMatrices;             // 16 per shadow layer
   SpecularMaskSource maskSource = SPECULAR_MASK_SOURCE_ID_IMAGE;
   SpecularFrameStats lastStats{SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats)};
+  // Handed to every frame (SpecularFrameDesc::passRecorded), e.g. by a benchmark.
+  PFN_specularPassRecorded passRecorded = nullptr;
+  void* passRecordedUserData = nullptr;
 };
 
 // A context description on `ctx`'s device (instance, devices, queue family,

@@ -91,6 +91,16 @@ void printTable(const bench::Results& r) {
                 value("pass", "forward"), value("pass", "reflections"), value("pass", "readback"),
                 v == "none" ? 1.0 : value("frame", "frame_wall_over_none"), value("frame", "image_error_mean"));
   }
+  for (const std::string& v : variants) {
+    std::string line;
+    for (const bench::Figure& f : r.figures)
+      if (f.section == "pass" && f.variant == v && f.metric.rfind("module ", 0) == 0) {
+        char part[80];
+        std::snprintf(part, sizeof(part), "%s %.2f  ", f.metric.c_str() + 7, f.value);
+        line += part;
+      }
+    if (!line.empty()) std::printf("  %s module passes (ms): %s\n", v.c_str(), line.c_str());
+  }
   for (const char* metric : {"frame_wall_over_envmap_128", "frame_wall_over_embree_all_threads",
                              "frame_wall_over_embree_1_thread"})
     if (const bench::Figure* f = r.find("frame", "exact", metric)) std::printf("exact %s: %.2f\n", metric, f->value);

@@ -181,7 +181,8 @@ std::vector<std::pair<std::string, image::ImageRGBA8>> benchPlots(const bench::R
   std::vector<std::pair<std::string, image::ImageRGBA8>> plots;
   // Time against error: per solver and swept parameter, the solver's time
   // against the share of vertices more than 1 px off.
-  LinePlot error{"Solver time against error (cloud around the unit sphere)", "share of vertices > 1 px off",
+  LinePlot error{"Solver time against error (cloud around the unit sphere)",
+                 "share of vertices > 1 px off (none plots at 1e-6)",
                  "solver ms", true, false, {}};
   std::map<std::string, PlotSeries> sweeps;
   for (const bench::Figure& f : r.figures) {
@@ -230,6 +231,15 @@ std::vector<std::pair<std::string, image::ImageRGBA8>> benchPlots(const bench::R
       bar = bars.end() - 1;
     }
     bar->parts.emplace_back(f.metric, f.value);
+  }
+  // The exact method's module passes split its "reflections": show the split, once.
+  for (BarStack& bar : bars) {
+    const bool split = std::any_of(bar.parts.begin(), bar.parts.end(),
+                                   [](const auto& part) { return part.first.rfind("module ", 0) == 0; });
+    if (split)
+      bar.parts.erase(std::remove_if(bar.parts.begin(), bar.parts.end(),
+                                     [](const auto& part) { return part.first == "reflections"; }),
+                      bar.parts.end());
   }
   plots.emplace_back("pass_cost.png", drawStackedBars("Cost of each pass (own submission, wall time)", "ms", bars));
   return plots;

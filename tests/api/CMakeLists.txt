@@ -8,11 +8,12 @@ specular_add_test(specular_api_tests
     api_memory_test.cpp
     api_mesh_reflector_test.cpp
     composite_test.cpp
+    api_pass_recorded_test.cpp
     api_requirements_test.cpp
     api_skip_rules_test.cpp
     api_test_host.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
-  LIBS specular_render_host specular_reflection_frame specular_reference specular_image
+  LIBS specular_render_host specular_reflection_frame specular_reference specular_image specular_bench_suite
        specular_test_support
 )
 target_include_directories(specular_api_tests PRIVATE ${PROJECT_SOURCE_DIR})
