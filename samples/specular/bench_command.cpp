@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -168,8 +169,10 @@ int runBench(const std::vector<std::string>& argv) {
     options.height = size.y;
     options.quick = quick;
     options.repeats = repeats;
-    options.progress = [](const std::string& line) {
-      std::printf("bench: %s\n", line.c_str());
+    const auto started = std::chrono::steady_clock::now();
+    options.progress = [started](const std::string& line) {
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::printf("bench: %6.1f s  %s\n", seconds, line.c_str());
       std::fflush(stdout);
     };
     results.machine = bench::describeMachine(gpu.context());
