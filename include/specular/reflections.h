@@ -625,7 +625,8 @@ typedef struct SpecularFrameStats {
  * every instance's vertices into the reflector's space, the solve, the
  * triangle compaction, the back-face depth, the mask, the reflected scene lit
  * by `lights` with `shadows`, and the composite onto the colour target.
- * Submits and waits for nothing. `stats` is optional. */
+ * Submits and waits for nothing. `stats` is optional. Work a frame does not
+ * need is skipped (SpecularSkipRule, each rule a switch of the context). */
 SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
                                    const SpecularFrameDesc* frame, SpecularFrameStats* stats);
 
@@ -636,7 +637,10 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
  * results of the slot's last recorded frame into `dst` at `dstOffset`; call
  * it right after specularRecordFrame, in the same command buffer. The copy
  * is 32 bytes times the frame's world-vertex count, and nothing when
- * that reflector was off screen (`bytesWritten` 0). For tests and tools. */
+ * that reflector was off screen (`bytesWritten` 0). Vertices a skipping rule
+ * left unsolved (SpecularSkipRule: the reflector's own, an instance it cannot
+ * show) read as no reflection: every 32-bit word of their result is
+ * SPEC_SOLVER_NO_REFLECTION (2). For tests and tools. */
 SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
                                             uint32_t frameSlot, uint32_t reflectorIndex,
                                             VkBuffer dst, VkDeviceSize dstOffset,
