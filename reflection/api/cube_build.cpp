@@ -90,6 +90,11 @@ std::vector<uint32_t> binTriangles(const float* positions, const uint32_t* indic
       }
     }
   }
+  std::vector<float> tileCos(tileCount), tileSin(tileCount);
+  for (uint32_t t = 0; t < tileCount; ++t) {
+    tileCos[t] = std::cos(tiles[t].halfAngle);
+    tileSin[t] = std::sin(tiles[t].halfAngle);
+  }
   std::vector<std::vector<uint32_t>> lists(tileCount);
   for (uint32_t i = 0; i + 2 < indexCount; i += 3) {
     glm::vec3 d[3];
@@ -100,9 +105,17 @@ std::vector<uint32_t> binTriangles(const float* positions, const uint32_t* indic
       d[k] = degenerate ? glm::vec3(0.0f) : glm::normalize(v);
     }
     const Cone triangle = degenerate ? Cone{glm::vec3(0, 0, 1), float(M_PI)} : coneOf(d, 3);
+    // The cones meet when the angle between their axes is at most the sum S
+    // of their half angles (and 1e-3 of slack): for S < pi, when the axes' dot
+    // is at least cos S = cos a cos b - sin a sin b, with no acos per tile
+    // (start-up of a mesh reflector spent most of its CPU time here).
+    const float b = triangle.halfAngle + 1e-3f;
+    const float cosB = std::cos(b), sinB = std::sin(b);
     for (uint32_t t = 0; t < tileCount; ++t) {
-      const float between = std::acos(glm::clamp(glm::dot(tiles[t].axis, triangle.axis), -1.0f, 1.0f));
-      if (between <= tiles[t].halfAngle + triangle.halfAngle + 1e-3f) lists[t].push_back(i / 3);
+      const bool meets = tiles[t].halfAngle + b >= float(M_PI) ||
+                         glm::clamp(glm::dot(tiles[t].axis, triangle.axis), -1.0f, 1.0f) >=
+                             tileCos[t] * cosB - tileSin[t] * sinB;
+      if (meets) lists[t].push_back(i / 3);
     }
   }
   std::vector<uint32_t> bins(tileCount + 1, 0);
