@@ -119,16 +119,16 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
   moduleTarget.cache = cache;
   Module reflector(device, spv_host_reflector_vert, cb);
   {
-    // The frontmost back faces (front faces culled), depth only.
-    for (uint32_t mirrored = 0; mirrored < 2; ++mirrored) {
-      gpu::GraphicsPipelineDesc desc;
-      desc.vertexShader = reflector.module;
-      desc.cullMode = VK_CULL_MODE_FRONT_BIT;
-      desc.frontFace = mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-      desc.depthFormat = kBackDepthFormat;
-      desc.cache = cache;
-      p.backFaces[mirrored] = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
-    }
+    // The frontmost back faces (front faces culled), depth only. Only the
+    // unmirrored variant is recorded (frame_record.cpp), so backFaces[1] is
+    // not compiled: a pipeline fewer at every context's start-up.
+    gpu::GraphicsPipelineDesc desc;
+    desc.vertexShader = reflector.module;
+    desc.cullMode = VK_CULL_MODE_FRONT_BIT;
+    desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    desc.depthFormat = kBackDepthFormat;
+    desc.cache = cache;
+    p.backFaces[0] = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   {
     // Stencil 1 where the mask source says the reflector is the visible surface.
