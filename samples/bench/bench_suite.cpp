@@ -311,6 +311,7 @@ struct RuleCase {
   const scene::Scene* scene;  // where the rule has work to skip
   std::string sceneName;
   std::function<void(ReflectionRenderOptions&)> turnOff;
+  std::string pass;  // the pass the rule spares work ("pass module solve", ...)
 };
 
 void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOptions& o, Results& results) {
@@ -320,11 +321,13 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
   const std::string suffix = " " + std::to_string(vertices);
   const std::vector<RuleCase> rules = {
       {"reflector own vertices", o.scene, o.sceneName,
-       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_REFLECTOR_OWN_VERTICES; }},
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_REFLECTOR_OWN_VERTICES; },
+       "pass module solve"},
       {"hidden instances", &shadow, "shadow cone" + suffix,
-       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_HIDDEN_INSTANCES; }},
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_HIDDEN_INSTANCES; },
+       "pass module solve"},
       {"forward frustum culling", &behind, "behind camera" + suffix,
-       [](ReflectionRenderOptions& r) { r.renderer.cullOutsideView = false; }},
+       [](ReflectionRenderOptions& r) { r.renderer.cullOutsideView = false; }, "pass forward"},
   };
   for (const RuleCase& rule : rules) {
     if (o.progress) o.progress("rule: " + rule.name);
@@ -340,6 +343,9 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
     for (const GpuVariant& v : variants) addVariantFigures(results, "rules", rule.sceneName, v);
     results.add({"rules", rule.name, rule.sceneName, 0, "", "saving", off > 0.0 ? 1.0 - on / off : 0.0,
                  "share of the frame"});
+    const double passOn = medianOf(variants[0], rule.pass), passOff = medianOf(variants[1], rule.pass);
+    results.add({"rules", rule.name, rule.sceneName, 0, "", "saving " + rule.pass.substr(5),
+                 passOff > 0.0 ? 1.0 - passOn / passOff : 0.0, "share of the pass"});
   }
   // Lazy solver pipelines save start-up, not frame time.
   if (o.progress) o.progress("rule: unused solver pipelines");

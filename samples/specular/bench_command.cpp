@@ -129,10 +129,12 @@ void printTable(const bench::Results& r) {
   }
   bool rulesHeader = false;
   for (const bench::Figure& f : r.figures) {
-    if (f.section != "rules" || f.metric != "saving") continue;
-    if (!rulesHeader) std::printf("\n%-40s %10s\n", "skipping rule (scene)", "saving");
+    if (f.section != "rules" || f.metric.rfind("saving", 0) != 0) continue;
+    if (!rulesHeader) std::printf("\n%-48s %-22s %8s\n", "skipping rule (scene)", "saving of", "");
     rulesHeader = true;
-    std::printf("%-40s %9.1f%%\n", (f.variant + " (" + f.scene + ")").c_str(), 100.0 * f.value);
+    const std::string of = f.metric == "saving" ? (f.unit == "share of start-up" ? "start-up" : "frame")
+                                                : f.metric.substr(7);
+    std::printf("%-48s %-22s %7.1f%%\n", (f.variant + " (" + f.scene + ")").c_str(), of.c_str(), 100.0 * f.value);
   }
 }
 
