@@ -37,7 +37,8 @@ std::string tickText(double v) {
   char text[32];
   if (v != 0.0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3)) std::snprintf(text, sizeof(text), "%.0e", v);
   else std::snprintf(text, sizeof(text), "%g", v);
-  return text;
+  // A trailing space: stb_easy_font's last glyph lost its right stroke ("100C").
+  return std::string(text) + " ";
 }
 
 // An axis: its range in (log10 when `log`) units and where the ticks go.
