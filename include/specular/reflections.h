@@ -372,7 +372,26 @@ typedef struct SpecularContextDesc {
   SpecularEdges edges;
   uint32_t refineLevels; /* CLIP_AND_REFINE: halvings of an edge at most, 1 to 8; 0: 3 */
   float refinePixels;    /* CLIP_AND_REFINE: the chord's allowed miss, in (0, 100] pixels; 0: 0.5 */
+
+  /* Work the module skips because a frame does not need it; each rule keeps
+   * the image as it is. SPECULAR_SKIP_* bits set here turn rules off (0: every
+   * rule on), for benchmarks that time a rule and tests that compare with and
+   * without it. */
+  uint32_t disabledSkipRules;
 } SpecularContextDesc;
+
+typedef enum SpecularSkipRule {
+  /* A reflector's own vertices are not solved (it is never drawn in itself). */
+  SPECULAR_SKIP_REFLECTOR_OWN_VERTICES = 1u << 0,
+  /* Instances whose bounding sphere cannot appear in a sphere reflector from
+   * this eye (it lies where the sphere's cap seen from the eye and the cap
+   * seen from the object do not meet) are neither solved nor drawn in it. */
+  SPECULAR_SKIP_HIDDEN_INSTANCES = 1u << 1,
+  /* Solver pipelines are compiled when a frame first needs their variant
+   * (solver, reflector kind, mirror side), not all at context creation. */
+  SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES = 1u << 2,
+  SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
+} SpecularSkipRule;
 
 /* Creates the module's context on the host's device: loads every Vulkan
  * function it calls through getInstanceProcAddr (see "Function loading"),
@@ -445,6 +464,12 @@ typedef struct SpecularMeshDesc {
   /* VK_TRUE when the mesh is closed (watertight): as a reflector it then
    * hides its own far side (the back-face depth test). */
   VkBool32 closed;
+
+  /* Optional (added after 0.2.0; zero from an older host): a sphere holding
+   * every vertex, object space, for the skipping rules (SpecularSkipRule). A
+   * radius that is 0, negative or not finite: unknown, never skipped. */
+  float boundsCenter[3];
+  float boundsRadius;
 } SpecularMeshDesc;
 
 SpecularResult specularCreateMesh(SpecularContext context, const SpecularMeshDesc* desc,
@@ -587,6 +612,8 @@ typedef struct SpecularShadowMaps {
   const SpecularLightShadow* lightShadows; /* one per light (lightCount) */
 } SpecularShadowMaps;
 
+typedef void (*PFN_specularPassRecorded)(void* userData, const char* pass, VkCommandBuffer commandBuffer);
+
 typedef struct SpecularFrameDesc {
   SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_FRAME_DESC */
   uint32_t structSize;
@@ -620,6 +647,18 @@ typedef struct SpecularFrameDesc {
    * compaction done, end. */
   VkQueryPool timestampPool;
   uint32_t firstTimestamp;
+
+  /* Optional (added after 0.2.0; zero from an older host): called after each
+   * of the module's passes is recorded, with the pass's name ("solve",
+   * "compact", then per reflector on screen "back faces", "reflected scene",
+   * "composite") and the frame's commandBuffer. A benchmarking host may end,
+   * submit and wait for commandBuffer there and begin it again (from a pool
+   * that allows the reset), so that the wall time of each waited submission
+   * bounds one pass, on drivers whose timestamps inside one submission cannot
+   * (lavapipe runs compute on the submitting thread and takes its timestamps
+   * in the rasterizer's queue). Null: not called. */
+  PFN_specularPassRecorded passRecorded;
+  void* passRecordedUserData;
 } SpecularFrameDesc;
 
 #define SPECULAR_TIMESTAMP_COUNT 4u
@@ -645,7 +684,8 @@ typedef struct SpecularFrameStats {
  * triangle compaction (with the edge pass, SpecularEdges), the back-face
  * depth, the mask, the reflected scene lit by `lights` with `shadows`, and the
  * composite onto the colour target.
- * Submits and waits for nothing. `stats` is optional. */
+ * Submits and waits for nothing. `stats` is optional. Work a frame does not
+ * need is skipped (SpecularSkipRule, each rule a switch of the context). */
 SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
                                    const SpecularFrameDesc* frame, SpecularFrameStats* stats);
 
@@ -656,7 +696,15 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
  * results of the slot's last recorded frame into `dst` at `dstOffset`; call
  * it right after specularRecordFrame, in the same command buffer. The copy
  * is 32 bytes times the frame's world-vertex count, and nothing when
- * that reflector was off screen (`bytesWritten` 0). For tests and tools. */
+ * that reflector was off screen (`bytesWritten` 0). Vertices a skipping rule
+ * left unsolved (SpecularSkipRule: the reflector's own, an instance it cannot
+ * show) read as no reflection: every 32-bit word of their result is
+ * SPEC_SOLVER_NO_REFLECTION (2). For tests and tools. */
+SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
+                                            uint32_t frameSlot, uint32_t reflectorIndex,
+                                            VkBuffer dst, VkDeviceSize dstOffset,
+                                            VkDeviceSize* bytesWritten);
+
 /* What the edge pass (SpecularEdges) did for one reflector in a frame
  * (added in version 0.3), over all instances. */
 typedef struct SpecularEdgeStats {
@@ -675,11 +723,6 @@ typedef struct SpecularEdgeStats {
 SpecularResult specularCmdCopyEdgeStats(SpecularContext context, VkCommandBuffer commandBuffer,
                                         uint32_t frameSlot, uint32_t reflectorIndex, VkBuffer dst,
                                         VkDeviceSize dstOffset, VkDeviceSize* bytesWritten);
-
-SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
-                                            uint32_t frameSlot, uint32_t reflectorIndex,
-                                            VkBuffer dst, VkDeviceSize dstOffset,
-                                            VkDeviceSize* bytesWritten);
 
 #ifdef __cplusplus
 }
