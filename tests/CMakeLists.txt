@@ -40,6 +40,7 @@ add_subdirectory(samples)
 add_subdirectory(reference)
 add_subdirectory(passes)
 add_subdirectory(integration)
+add_subdirectory(demo)
 add_subdirectory(package)  # the installed package, from outside
 add_subdirectory(api)
 if(SPECULAR_SANITIZE)

@@ -14,7 +14,9 @@ add_executable(specular
   sheet_text.cpp
   solve_command.cpp
   compare_command.cpp
+  demo_command.cpp
+  demo_outputs.cpp
 )
 target_link_libraries(specular PRIVATE
   specular_scene specular_image specular_gpu specular_render specular_reference specular_solver
-  specular_reflection_frame specular_envmap PkgConfig::STB)
+  specular_reflection_frame specular_envmap specular_demo PkgConfig::STB)

@@ -8,5 +8,6 @@ namespace spec::cli {
 int runRender(const std::vector<std::string>& args);
 int runSolve(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
+int runDemo(const std::vector<std::string>& args);
 
 }  // namespace spec::cli

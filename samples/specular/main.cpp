@@ -2,6 +2,7 @@
 //   specular render  ...   render a scene (rasterizer or Embree reference)
 //   specular solve   ...   solve every scene vertex's reflection, write a CSV
 //   specular compare ...   compare two images
+//   specular demo    ...   render the animated sample game scene
 // Exit codes: 0 success, 1 a failed operation or bad input file, 2 a usage error;
 // killed by SIGINT or SIGTERM it removes the file it was writing, says so, and
 // dies of that signal (a shell reports 130 or 143).
@@ -24,6 +25,7 @@ const char* kUsage =
     "  render    render a scene to an EXR or PNG image\n"
     "  solve     solve the reflection of every scene vertex and write a CSV\n"
     "  compare   compare two images (error metrics and a difference image)\n"
+    "  demo      render the animated sample game scene to numbered PNGs\n"
     "\n"
     "`specular <command> --help` describes each command's options.\n";
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     if (command == "render") return spec::cli::runRender(args);
     if (command == "solve") return spec::cli::runSolve(args);
     if (command == "compare") return spec::cli::runCompare(args);
+    if (command == "demo") return spec::cli::runDemo(args);
     std::fprintf(stderr, "specular: %s: unknown command (see specular --help)\n", command.c_str());
     return 2;
   } catch (const spec::cli::UsageError& e) {
