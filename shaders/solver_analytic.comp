@@ -11,9 +11,11 @@ layout(local_size_x = 64) in;
 vec4 sampleReflectorCube(vec3 d) { return vec4(1.0f, 0.0f, 0.0f, 0.0f); }
 
 #include "shared/solver.h"
+#include "solver_warm_start.glsl"
 
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { vec4 vertices[]; };  // xyz world
-layout(std430, set = 0, binding = 1) writeonly buffer Results { SolverResult results[]; };
+// Read too: the slot's last answers, for warm start (solver_warm_start.glsl).
+layout(std430, set = 0, binding = 1) buffer Results { SolverResult results[]; };
 layout(push_constant) uniform Push { SolverParams params; };
 
 // The kinds as specialization constants, one pipeline each: llvmpipe runs both
@@ -28,5 +30,5 @@ void main() {
   if (i >= params.counts.x) return;
   SolverParams p = params;
   p.kinds.xyz = uvec3(kSolverKind, kReflectorKind, kMirrorSide);
-  results[i] = solveVertex(p, vertices[i].xyz);
+  results[i] = solveVertexWarm(p, results[i], vertices[i]);  // flags 0: solveVertex
 }

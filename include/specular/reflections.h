@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 2, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 3, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -326,7 +326,32 @@ typedef struct SpecularContextDesc {
    * SPECULAR_ERROR_OUT_OF_DEVICE_MEMORY and a log line naming what it is and
    * its size (see "Errors"). */
   VkDeviceSize deviceMemoryBudget;
+
+  /* Fields added in version 0.3 (zero for an older host: off). Temporal
+   * reuse, per frame slot: what a slot's last frame solved is the starting
+   * point of the next frame recorded in that slot (with one frame in flight,
+   * the previous frame). */
+
+  /* VK_TRUE: each vertex's solve starts from its reflection point of the
+   * slot's last frame when that is still valid: it converged there, the same
+   * vertex numbering (instances and meshes) is drawn, and both the vertex and
+   * the eye moved less than SPECULAR_WARM_START_MAX_MOTION of their distance
+   * from the reflector's O (in the reflector's own space); otherwise from the
+   * usual start. Answers agree with a cold start within tolerancePixels. The
+   * robust solver only (SPECULAR_SOLVER_RH06 keeps its own start). */
+  VkBool32 warmStart;
+  /* VK_TRUE: a reflector whose inputs are those of the slot's last frame
+   * (the same view and projection, extent, instances, meshes and their
+   * objectToWorld, its own objectToWorld and shape) reuses that frame's
+   * solution: no transform or solver dispatch is recorded for it. The module
+   * cannot see the host rewrite a mesh's vertex buffers: a host that does
+   * sets SpecularFrameDesc::verticesChanged for that frame. */
+  VkBool32 reuseStaticSolutions;
 } SpecularContextDesc;
+
+/* Warm start's bound on motion between a slot's frames, as a fraction of the
+ * distance from the reflector's O (about 3 degrees as seen from O). */
+#define SPECULAR_WARM_START_MAX_MOTION 0.05f
 
 /* Creates the module's context on the host's device: loads every Vulkan
  * function it calls through getInstanceProcAddr/getDeviceProcAddr, checks the
@@ -562,6 +587,11 @@ typedef struct SpecularFrameDesc {
    * compaction done, end. */
   VkQueryPool timestampPool;
   uint32_t firstTimestamp;
+
+  /* Added in version 0.3 (zero for an older host). VK_TRUE: the host rewrote
+   * some mesh's vertex data since the slot's last frame (skinning, GPU
+   * animation), so reuseStaticSolutions must solve again. */
+  VkBool32 verticesChanged;
 } SpecularFrameDesc;
 
 #define SPECULAR_TIMESTAMP_COUNT 4u
@@ -579,6 +609,14 @@ typedef struct SpecularFrameStats {
   uint32_t memoryBlocks;        /* device-memory blocks held now */
   VkDeviceSize memoryBlockBytes; /* bytes in those blocks */
   VkDeviceSize memoryUsedBytes;  /* bytes of them sub-allocated to live buffers and images */
+
+  /* Added in version 0.3 (written only when structSize holds them): of the
+   * reflectors on screen, how many were solved (a solver dispatch recorded),
+   * how many reused the slot's last solution (reuseStaticSolutions), and how
+   * many solves were warm started (warmStart; per vertex, where still valid). */
+  uint32_t solvedReflectors;
+  uint32_t reusedReflectors;
+  uint32_t warmStartedReflectors;
 } SpecularFrameStats;
 
 /* Records the whole method for one frame into `commandBuffer` (outside any

@@ -11,6 +11,7 @@ add_library(specular_reflections
   frame_plan.cpp
   frame_record.cpp
   frame_slot.cpp
+  temporal_reuse.cpp
   host_instance.cpp
   requirements.cpp
 )

@@ -47,12 +47,26 @@ struct Deferred {
   std::function<void()> release;
 };
 
+// What the slot's last solve of a reflector was made from (temporal_reuse.h):
+// its `local` and `results` hold the positions and answers of these inputs.
+struct SolvedInputs {
+  bool valid = false;
+  VkBuffer local = VK_NULL_HANDLE;    // the buffers then (growing replaces them)
+  VkBuffer results = VK_NULL_HANDLE;
+  SpecularReflectorShape shape = nullptr;
+  glm::mat4 reflectorToWorld{1.0f};
+  std::vector<const SpecularMesh_T*> meshes;  // per instance: the vertex numbering
+  std::vector<glm::mat4> objectToWorld;       // per instance
+  gpu_shared::SolverParams params{};          // eye, view scale, shape (flags cleared)
+};
+
 // What one reflector needs in one frame slot (grown, never shrunk).
 struct SlotReflector {
   gpu::Buffer local;      // vec4 per world vertex, the reflector's own space
   gpu::Buffer results;    // SolverResult per world vertex
   gpu::Buffer commands;   // VkDrawIndexedIndirectCommand per instance
   gpu::Buffer compacted;  // uint32 per index of every instance
+  SolvedInputs solved;
 };
 
 struct FrameSlot {

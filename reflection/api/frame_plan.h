@@ -28,6 +28,10 @@ struct PlannedReflector {
   bool cubeMap = false;  // solved in its own space (else in world space)
   bool onScreen = false;
   gpu_shared::SolverParams params{};
+  // Temporal reuse (temporal_reuse.h): the slot's last solution is used as it
+  // is (no transform or solve recorded), or positions are compared with it.
+  bool reuseSolution = false;
+  bool trackMotion = false;
   float depthScale = 1.0f;
   uint32_t drawEntry = 0;  // its HostInstance
   VkDescriptorSet computeSet = VK_NULL_HANDLE;

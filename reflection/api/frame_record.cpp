@@ -11,6 +11,7 @@
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/frame_plan.h"
+#include "reflection/api/temporal_reuse.h"
 
 namespace spec::reflection::api {
 namespace {
@@ -117,27 +118,41 @@ class Recorder {
 
   // Every instance's vertices into each reflector's space, the solve there,
   // and its answers back to world space.
+  // A reflector that reuses the slot's last solution (temporal_reuse.h) records
+  // none of it: its positions and answers are already in its buffers.
+  static bool solvesNow(const PlannedReflector& x) { return x.onScreen && !x.reuseSolution; }
+
   void solve() {
+    if (std::none_of(plan_.reflectors.begin(), plan_.reflectors.end(), solvesNow)) {
+      // The answers of the slot's last frame, for this frame's reads.
+      gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
+                         kCompute | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+                         kStorageRead | VK_ACCESS_2_TRANSFER_READ_BIT);
+      return;
+    }
+    // Warm start reads what the slot's last frame wrote to the same buffers.
+    gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
     bindCompute(p_.transform);
     for (const PlannedReflector& x : plan_.reflectors) {
-      if (!x.onScreen) continue;
+      if (!solvesNow(x)) continue;
       for (uint32_t i = 0; i < f_.instanceCount; ++i) {
         bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
         gpu_shared::HostComputePush push{};
         push.objectToLocal = x.worldToLocal * plan_.objectToWorld[i];
         push.instance = i;
         push.vertexCount = f_.instances[i].mesh->desc.vertexCount;
+        push.trackMotion = x.trackMotion ? 1u : 0u;
         pushCompute(push);
         vkCmdDispatch(cmd_, groups(push.vertexCount), 1, 1);
       }
     }
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead);
     for (const PlannedReflector& x : plan_.reflectors)
-      if (x.onScreen) recordSolve(cmd_, c_.solverPass, x.solverSet, x.params);
+      if (solvesNow(x)) recordSolve(cmd_, c_.solverPass, x.solverSet, x.params);
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
     bindCompute(p_.resultsToWorld);
     for (const PlannedReflector& x : plan_.reflectors) {
-      if (!x.onScreen || !x.cubeMap) continue;  // analytic ones were solved in world space
+      if (!solvesNow(x) || !x.cubeMap) continue;  // analytic ones were solved in world space
       bindComputeSets(VK_NULL_HANDLE, x.computeSet);
       gpu_shared::HostComputePush push{};
       push.objectToLocal = x.localToWorld;
@@ -314,8 +329,10 @@ class Recorder {
   VkCommandBuffer cmd_;
 };
 
-// The size of version 0.1's SpecularFrameStats: fields after it are optional.
+// The sizes of earlier versions' structs: fields after them are optional.
 constexpr uint32_t kFrameStatsSize01 = offsetof(SpecularFrameStats, memoryAllocateCalls);
+constexpr uint32_t kFrameStatsSize02 = offsetof(SpecularFrameStats, solvedReflectors);
+constexpr uint32_t kFrameDescSize02 = offsetof(SpecularFrameDesc, verticesChanged);
 
 void writeMemoryStats(const SpecularContext_T& c, SpecularFrameStats& stats) {
   const gpu::MemoryPoolStats memory = c.memoryPool->stats();
@@ -353,26 +370,38 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
   if (!context) return SPECULAR_ERROR_INVALID_ARGUMENT;
   return guarded(context->desc.log, context->desc.logUserData, "specularRecordFrame", [&] {
     if (!commandBuffer) apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "commandBuffer is null");
-    checkStruct(frame, SPECULAR_STRUCT_TYPE_FRAME_DESC, sizeof(SpecularFrameDesc), "frame");
+    checkStruct(frame, SPECULAR_STRUCT_TYPE_FRAME_DESC, kFrameDescSize02, "frame");
     if (stats)
       checkStruct(stats, SPECULAR_STRUCT_TYPE_FRAME_STATS, kFrameStatsSize01, "stats");
-    FramePlan plan = planFrame(*context, *frame);
+    SpecularFrameDesc desc{};  // fields beyond the host's structSize stay zero
+    std::memcpy(&desc, frame, std::min<size_t>(frame->structSize, sizeof(desc)));
+    FramePlan plan = planFrame(*context, desc);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
+    planTemporalReuse(*context, plan);
     Recorder(*context, plan, commandBuffer).record();
+    rememberSolves(*context, plan);
     FrameSlot& slot = context->slots[plan.slotIndex];
     slot.worldVertexCount = plan.worldVertices;
     slot.onScreen.assign(plan.reflectors.size(), false);
-    uint32_t onScreen = 0;
+    uint32_t onScreen = 0, reused = 0, warm = 0;
     for (size_t r = 0; r < plan.reflectors.size(); ++r) {
-      slot.onScreen[r] = plan.reflectors[r].onScreen;
-      onScreen += plan.reflectors[r].onScreen ? 1 : 0;
+      const PlannedReflector& x = plan.reflectors[r];
+      slot.onScreen[r] = x.onScreen;
+      onScreen += x.onScreen ? 1 : 0;
+      reused += x.onScreen && x.reuseSolution ? 1 : 0;
+      warm += x.onScreen && (x.params.flags & SPEC_SOLVER_WARM_USE) != 0 ? 1 : 0;
     }
     slot.recorded = true;
     if (stats) {
       stats->reflectorsOnScreen = onScreen;
-      stats->solvedVertices = onScreen * plan.worldVertices;
-      if (stats->structSize >= sizeof(SpecularFrameStats)) writeMemoryStats(*context, *stats);
+      stats->solvedVertices = (onScreen - reused) * plan.worldVertices;
+      if (stats->structSize >= kFrameStatsSize02) writeMemoryStats(*context, *stats);
+      if (stats->structSize >= sizeof(SpecularFrameStats)) {
+        stats->solvedReflectors = onScreen - reused;
+        stats->reusedReflectors = reused;
+        stats->warmStartedReflectors = warm;
+      }
     }
   });
 }

@@ -45,6 +45,8 @@ reflection::ReflectionRenderOptions demoRenderOptions(const DemoOptions& demoOpt
   options.envMap.renderer.shadows.resolution = demoOptions.shadowResolution;
   options.reflectors = demoReflectorSetups(demo);
   options.keepSolverResults = demoOptions.keepSolverResults;
+  options.warmStart = demoOptions.warmStart;
+  options.reuseStaticSolutions = demoOptions.reuseStaticSolutions;
   return options;
 }
 

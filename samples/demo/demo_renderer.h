@@ -39,6 +39,9 @@ struct DemoOptions {
   uint32_t height = 360;
   DemoMethod method = DemoMethod::Exact;
   reflection::SolverOptions solver;
+  // Exact: the module's temporal reuse (SpecularContextDesc, version 0.3).
+  bool warmStart = true;
+  bool reuseStaticSolutions = true;
   // Exact: copy the solver's results back every frame (DemoFrame::solves).
   bool keepSolverResults = false;
   uint32_t shadowResolution = 512;  // texels per side of each shadow-map layer

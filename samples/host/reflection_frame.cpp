@@ -61,6 +61,8 @@ void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer
   hostOptions.maxIterations = options.solver.maxIterations;
   hostOptions.tolerancePixels = options.solver.tolerancePx;
   hostOptions.meshCubeFaceSize = options.meshCubeFaceSize;
+  hostOptions.warmStart = options.warmStart;
+  hostOptions.reuseStaticSolutions = options.reuseStaticSolutions;
   hostOptions.reflectors = std::move(setups);
   r.exact = host::createRenderHost(ctx, pool, *r.renderer, *r.scene, hostOptions);
   r.worldVertices = worldVertexLayout(*r.scene).count;

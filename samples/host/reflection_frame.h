@@ -55,6 +55,9 @@ struct ReflectionRenderOptions {
   // Exact: copy the solver's results back every frame (ReflectionFrame::solves);
   // off for timing, where the copy would be counted.
   bool keepSolverResults = true;
+  // Exact: the module's temporal reuse across frames (render_host.h).
+  bool warmStart = false;
+  bool reuseStaticSolutions = false;
 };
 
 struct ReflectorSolve {

@@ -173,6 +173,8 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
   desc.solver = options.solver;
   desc.maxIterations = options.maxIterations;
   desc.tolerancePixels = options.tolerancePixels;
+  desc.warmStart = options.warmStart ? VK_TRUE : VK_FALSE;
+  desc.reuseStaticSolutions = options.reuseStaticSolutions ? VK_TRUE : VK_FALSE;
   desc.log = captureLog;
   check(specularCreateContext(&desc, &host.context), "specularCreateContext");
   try {

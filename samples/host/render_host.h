@@ -35,6 +35,9 @@ struct RenderHostOptions {
   SpecularSolver solver = SPECULAR_SOLVER_ROBUST;
   uint32_t maxIterations = 0;  // 0: the module's default
   float tolerancePixels = 0.0f;
+  // The module's temporal reuse (SpecularContextDesc::warmStart, reuseStaticSolutions).
+  bool warmStart = false;
+  bool reuseStaticSolutions = false;
   uint32_t meshCubeFaceSize = 256;
   VkFormat colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // engine/render's colour target
   // ID_IMAGE: the renderer's instance ids (exact); DEPTH: its depth buffer.

@@ -54,6 +54,10 @@ const char* kDemoHelp =
     "  --compare              also write DIR/compare_K.png for the first, middle and last frame:\n"
     "                         exact, envmap and reference side by side, as render --compare\n"
     "%s"
+    "  --warm-start on|off    exact: start each vertex's solve from its last frame's answer\n"
+    "                         where still valid (default on)\n"
+    "  --reuse-static on|off  exact: reuse the last solution of a reflector nothing around\n"
+    "                         moved for (default on)\n"
     "  --threads N            embree: CPU threads, 0 = all cores (default 0)\n"
     "  --validate             enable the Khronos validation layer with synchronization\n"
     "                         validation; any message fails the command\n"
@@ -95,6 +99,8 @@ DemoPlan planFromArguments(const Arguments& args) {
       demo::parseDemoMethod(args.choice("--method", {"exact", "envmap", "none", "embree"}).value_or("exact"));
   plan.options.solver = solverOptionsFromArguments(args);
   plan.options.embreeThreads = int(args.integer("--threads", 0, 1024).value_or(0));
+  plan.options.warmStart = args.choice("--warm-start", {"on", "off"}).value_or("on") == "on";
+  plan.options.reuseStaticSolutions = args.choice("--reuse-static", {"on", "off"}).value_or("on") == "on";
   args.integer("--device", 0, 64);
   plan.compare = args.has("--compare");
   if (plan.compare && std::max(size.x, size.y) > kMaxSide / 2)
@@ -120,10 +126,26 @@ void printSummary(const std::vector<double>& times, const char* method) {
               demo::percentile(times, 50.0), demo::percentile(times, 95.0), demo::percentile(times, 100.0));
 }
 
+// The exact method's solve on the GPU (the module's first two timestamps) and
+// what temporal reuse did, or nothing for the other methods.
+std::string solveText(const demo::DemoFrame& frame, std::vector<double>& solveTimes) {
+  for (const gpu::PassTime& pass : frame.passTimes) {
+    if (pass.name != "solve") continue;
+    solveTimes.push_back(pass.milliseconds);
+    char text[160];
+    std::snprintf(text, sizeof(text), " (solve %.1f ms; reflectors on screen %u: solved %u, warm %u, reused %u)",
+                  pass.milliseconds, frame.stats.reflectorsOnScreen, frame.stats.solvedReflectors,
+                  frame.stats.warmStartedReflectors, frame.stats.reusedReflectors);
+    return text;
+  }
+  return "";
+}
+
 }  // namespace
 
 int runDemo(const std::vector<std::string>& argv) {
-  std::vector<std::string> valueOptions = {"--frames", "--first", "--size", "--method", "--out", "--threads", "--device"};
+  std::vector<std::string> valueOptions = {"--frames", "--first", "--size",  "--method",      "--out",
+                                           "--threads", "--device", "--warm-start", "--reuse-static"};
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
   const Arguments args(argv, valueOptions, {"--compare", "--validate", "--help"});
   if (args.has("--help")) {
@@ -140,7 +162,7 @@ int runDemo(const std::vector<std::string>& argv) {
 
   std::optional<GpuSession> gpu;
   if (!embree || plan.compare) gpu.emplace(args);
-  std::vector<double> times;
+  std::vector<double> times, solveTimes;
   std::vector<SheetPanel> contact;
   {
     demo::DemoRenderer renderer(embree ? nullptr : &gpu->context(), embree ? VK_NULL_HANDLE : gpu->pool(),
@@ -150,13 +172,16 @@ int runDemo(const std::vector<std::string>& argv) {
       times.push_back(frame.wallMilliseconds);
       const image::ImageRGBA8 picture = image::toneMap(frame.image, {});
       image::writePng(frameName(plan.folder, "frame", k), picture);
-      std::printf("frame %u: %.1f ms\n", k, frame.wallMilliseconds);
+      std::printf("frame %u: %.1f ms%s\n", k, frame.wallMilliseconds, solveText(frame, solveTimes).c_str());
       for (uint32_t c : plan.contactFrames)
         if (c == k) contact.push_back({"frame " + std::to_string(k), picture, formatMilliseconds(frame.wallMilliseconds)});
     }
   }
   if (gpu) gpu->finish();
   printSummary(times, demo::demoMethodName(plan.options.method));
+  if (!solveTimes.empty())
+    std::printf("solve (GPU): median %.1f ms, p95 %.1f ms, max %.1f ms\n", demo::percentile(solveTimes, 50.0),
+                demo::percentile(solveTimes, 95.0), demo::percentile(solveTimes, 100.0));
   const std::string sheet = (fs::path(plan.folder) / "contact_sheet.png").string();
   image::writePng(sheet, composeSheet(contact, 4));
   std::printf("wrote %s and %u frames %s\n", sheet.c_str(), plan.frames,

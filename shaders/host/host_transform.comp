@@ -6,6 +6,8 @@
 // reflector's shape and cube map are described. The solver then runs
 // unchanged on these positions; host_results_to_world.comp maps its answers
 // back. Recomputed every frame, so instances and reflectors move for free.
+// w: with push.trackMotion, how far the vertex moved since the slot's last
+// frame wrote it (warm start's test, solver_warm_start.glsl); else -1, unknown.
 #include "shared/host_api.h"
 
 layout(local_size_x = SPEC_HOST_LOCAL_SIZE) in;
@@ -13,7 +15,7 @@ layout(push_constant) uniform Push { HostComputePush push; };
 
 #include "host_geometry.glsl"
 
-layout(std430, set = 1, binding = SPEC_HOST_COMPUTE_LOCAL) writeonly buffer Local { vec4 local[]; };
+layout(std430, set = 1, binding = SPEC_HOST_COMPUTE_LOCAL) buffer Local { vec4 local[]; };
 layout(std430, set = 1, binding = SPEC_HOST_COMPUTE_INSTANCES) readonly buffer Instances {
   HostInstance instances[];
 };
@@ -23,5 +25,7 @@ void main() {
   if (i >= push.vertexCount) return;
   HostInstance instance = instances[push.instance];
   vec3 p = hostPosition(instance, instance.firstVertex + i);
-  local[instance.resultBase + i] = vec4((push.objectToLocal * vec4(p, 1.0)).xyz, 1.0);
+  uint index = instance.resultBase + i;
+  vec3 moved = (push.objectToLocal * vec4(p, 1.0)).xyz;
+  local[index] = vec4(moved, push.trackMotion != 0u ? distance(moved, local[index].xyz) : -1.0);
 }

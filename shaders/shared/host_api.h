@@ -55,7 +55,7 @@ struct HostComputePush {
   uint instance;        // HostInstance
   uint vertexCount;     // of the instance's mesh
   uint command;         // compaction: which indirect command (= instance)
-  uint unused0;
+  uint trackMotion;     // transform: 1 when the slot's positions are last frame's (warm start)
   float lengthScale;    // results to world: |PV| scale (the reflector's scale)
   uint resultCount;     // results to world: how many
   uint unused1;

@@ -74,7 +74,9 @@ SPEC_FN bool solvablePoint(vec3 x) {
 
 // solveVertex in the frame centred on O (p.origin.xyz is zero; vertex, eye and
 // shape centre are relative to O): the result's P is relative to O as well.
-SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
+// `warmStart`: a unit direction from O to start from instead of the arc (the
+// robust solver only), or zero.
+SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   float eyeDistance = length(vec3(p.eye) - origin);
   float vertexDistance = length(vertex - origin);
@@ -103,6 +105,7 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex SPEC_REFLECTO
     vec3 start = safeNormalize((eyeHeight / max(eyeDistance, 1.0e-30f)) * towardsVertex +
                                (height / max(vertexDistance, 1.0e-30f)) * towardsEye);
     if (dot(start, start) == 0.0f) start = tangentBasis(towardsEye).t1;  // V behind O
+    if (dot(warmStart, warmStart) > 0.0f) start = warmStart;
     if (p.kinds.z == SPEC_MIRROR_OUTSIDE) start = withinHorizon(start, towardsEye, eyeRadius / eyeDistance);
     // Finite differences must resolve the sharpest feature: the kink of |PV|
     // (or |EP|) over a width of about the height of V (or E).
@@ -161,7 +164,7 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex SPEC_REFLECTO
 // of a unit sphere's radius; relative to O it is 1e-7 of it). A non-finite or
 // huge vertex, eye or O is invalid input, as is a solve whose path length
 // leaves float's range.
-SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
+SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   if (!solvablePoint(vertex) || !solvablePoint(vec3(p.eye)) || !solvablePoint(origin) ||
       !solvablePoint(vec3(p.shape)))
@@ -170,10 +173,14 @@ SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARA
   local.eye = vec4(vec3(p.eye) - origin, p.eye.w);
   local.origin = vec4(vec3(0.0f), p.origin.w);
   local.shape = vec4(vec3(p.shape) - origin, p.shape.w);
-  SolverResult result = solveAroundOrigin(local, vertex - origin SPEC_REFLECTOR_ARG);
+  SolverResult result = solveAroundOrigin(local, vertex - origin, warmStart SPEC_REFLECTOR_ARG);
   if (result.status != SPEC_SOLVER_INVALID_INPUT)
     result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
   return result;
+}
+
+SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
+  return solveVertexFrom(p, vertex, vec3(0.0f) SPEC_REFLECTOR_ARG);
 }
 
 SPEC_SHARED_END

@@ -47,16 +47,23 @@ struct SolverParams {
   uvec2 counts;     // x: vertex count; y: first vertex of this dispatch
   float clipOffset; // an open reflector (a bowl) is the part n . (P - O) <= clipOffset of
                     // its closed surface; a P beyond it is no reflection
-  uint reserved;
+  uint flags;       // SPEC_SOLVER_WARM_* (0: a cold solve, as the CPU twin does)
 };
+
+// SolverParams::flags: warm start (solver_warm_start.h).
+#define SPEC_SOLVER_WARM_KEEP 1u  // keep each answer's direction from O in SolverResult::reserved0/1
+#define SPEC_SOLVER_WARM_USE 2u   // start from the kept direction where still valid
+// Warm start only when the vertex (and, checked by the host, the eye) moved
+// less than this fraction of its distance from O since the kept answer.
+#define SPEC_SOLVER_WARM_MAX_MOTION 0.05f
 
 // One per scene vertex, std430 (32 bytes).
 struct SolverResult {
   vec4 pointLength;  // xyz: P (world); w: |PV|, the depth of the reflected vertex
   uint iterations;
   uint status;       // SPEC_SOLVER_*
-  uint reserved0;
-  uint reserved1;
+  uint reserved0;    // with SPEC_SOLVER_WARM_KEEP: the direction of P from O in the
+  uint reserved1;    // solve's space, octahedral (two float bit patterns); else 0
 };
 
 SPEC_SHARED_END

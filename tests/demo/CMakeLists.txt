@@ -14,3 +14,8 @@ specular_add_test(specular_demo_cli_tests
   LIBS specular_image specular_scene)
 target_compile_definitions(specular_demo_cli_tests PRIVATE SPECULAR_CLI_PATH="$<TARGET_FILE:specular>")
 add_dependencies(specular_demo_cli_tests specular)
+
+# Warm start and static reuse on the demo's path.
+specular_add_test(specular_demo_temporal_tests
+  SOURCES demo_temporal_test.cpp
+  LIBS specular_demo specular_scene specular_test_support)

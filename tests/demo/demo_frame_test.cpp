@@ -81,20 +81,35 @@ TEST_F(DemoFrameTest, EveryMethodRendersAFewFrames) {
 }
 
 // A renderer kept across frames (moved by applyScenePose) draws frame K as a
-// fresh renderer drawing frame K alone does.
+// fresh renderer drawing frame K alone does: exactly, unless the exact method
+// warm starts from the frames before, which agrees within the solver's
+// tolerance (a vertex with several reflections on the kettle may take
+// another one, see demo_temporal_test.cpp). Measured on lavapipe, 96x54,
+// 2026-12-15, warm started: MAE 0.00024, 0.27% of the pixels over 2/255.
 TEST_F(DemoFrameTest, FrameKAloneEqualsFrameKOfALongerRun) {
   constexpr uint32_t kFrame = 40;
-  for (DemoMethod method : {DemoMethod::Exact, DemoMethod::EnvMap, DemoMethod::None}) {
-    DemoRenderer longRun(&ctx(), commandPool(), options(method));
-    DemoFrame last;
-    for (uint32_t k = kFrame - 4; k <= kFrame; ++k) last = longRun.render(k);
-    DemoRenderer alone(&ctx(), commandPool(), options(method));
-    const DemoFrame single = alone.render(kFrame);
-    const image::CompareResult diff = image::compareImages(single.image, last.image, {});
-    EXPECT_EQ(diff.maxError, 0.0) << demoMethodName(method) << ": frame " << kFrame << " differs at ("
-                                  << diff.maxErrorX << ", " << diff.maxErrorY << ")";
-    EXPECT_EQ(single.instanceIds, last.instanceIds) << demoMethodName(method);
-  }
+  constexpr double kWarmShareBound = 0.01;
+  for (DemoMethod method : {DemoMethod::Exact, DemoMethod::EnvMap, DemoMethod::None})
+    for (bool warm : {false, true}) {
+      if (warm && method != DemoMethod::Exact) continue;
+      DemoOptions o = options(method);
+      o.warmStart = warm;
+      DemoRenderer longRun(&ctx(), commandPool(), o);
+      DemoFrame last;
+      for (uint32_t k = kFrame - 4; k <= kFrame; ++k) last = longRun.render(k);
+      DemoRenderer alone(&ctx(), commandPool(), o);
+      const DemoFrame single = alone.render(kFrame);
+      const image::CompareResult diff = image::compareImages(single.image, last.image, {});
+      EXPECT_EQ(single.instanceIds, last.instanceIds) << demoMethodName(method);
+      if (warm) {
+        std::printf("exact, warm started: frame %u alone vs after 4 frames: MAE %.6f, %.3f%% of pixels over 2/255\n",
+                    kFrame, diff.meanAbsError, 100.0 * diff.shareOverThreshold);
+        EXPECT_LE(diff.shareOverThreshold, kWarmShareBound);
+        continue;
+      }
+      EXPECT_EQ(diff.maxError, 0.0) << demoMethodName(method) << ": frame " << kFrame << " differs at ("
+                                    << diff.maxErrorX << ", " << diff.maxErrorY << ")";
+    }
 }
 
 // The exact method against the Embree reference of the same frame, on the
