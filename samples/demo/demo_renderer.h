@@ -67,7 +67,10 @@ class DemoRenderer {
   DemoRenderer(const DemoRenderer&) = delete;
   DemoRenderer& operator=(const DemoRenderer&) = delete;
 
-  DemoFrame render(uint32_t frame);
+  DemoFrame render(uint32_t frame) { return render(frame, frame); }
+  // Frame `frame` seen by the camera of frame `cameraFrame` (a camera move
+  // over a frozen scene).
+  DemoFrame render(uint32_t frame, uint32_t cameraFrame);
   // The scene as last posed, and its camera.
   const DemoScene& demo() const { return demo_; }
   const DemoOptions& options() const { return options_; }

@@ -19,3 +19,8 @@ add_dependencies(specular_demo_cli_tests specular)
 specular_add_test(specular_demo_temporal_tests
   SOURCES demo_temporal_test.cpp
   LIBS specular_demo specular_scene specular_test_support)
+
+# Stability over a slow camera move along the demo's path.
+specular_add_test(specular_demo_stability_tests
+  SOURCES demo_stability_test.cpp
+  LIBS specular_demo specular_scene specular_solver specular_test_support)

@@ -1,0 +1,195 @@
+// Stability of the reflections over a slow camera move along the demo's path
+// (the scene frozen at frame 100, the camera of frames 100..111): from one
+// frame to the next, no converged vertex's reflection jumps on screen by more
+// than a bound derived from the camera's own motion, and no vertex flips
+// between converged and another status and back. The exact method is
+// asserted; the environment map's and the reference's figures (on the chrome
+// sphere, where both have closed forms) are printed beside it.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/scene/camera.h"
+#include "reflection/shape/reflector_surface.h"
+#include "reflection/solver/ground_truth.h"
+#include "samples/demo/demo_renderer.h"
+#include "samples/host/reflector_setup.h"
+#include "tests/support/gpu_test.h"
+
+namespace spec::demo {
+namespace {
+
+constexpr uint32_t kWidth = 160, kHeight = 90;
+constexpr uint32_t kPoseFrame = 100, kCameraFrames = 12;
+
+// How far the camera's own motion moves what lies around a reflector on
+// screen: the largest reprojection shift of its world bounds' corners and
+// centre between two cameras.
+float cameraShift(const scene::Camera& a, const scene::Camera& b, glm::vec3 lo, glm::vec3 hi) {
+  float shift = 0.0f;
+  for (int corner = 0; corner < 9; ++corner) {
+    const glm::vec3 p = corner == 8 ? 0.5f * (lo + hi)
+                                    : glm::vec3(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+    glm::vec2 pa, pb;
+    if (scene::projectToPixel(a, kWidth, kHeight, p, pa) && scene::projectToPixel(b, kWidth, kHeight, p, pb))
+      shift = std::max(shift, glm::distance(pa, pb));
+  }
+  return shift;
+}
+
+// One method's answers for one reflector over the camera move: per frame,
+// per vertex, the reflection point and whether it counts as converged.
+struct Track {
+  std::vector<std::vector<glm::vec3>> points;
+  std::vector<std::vector<bool>> converged;
+};
+
+struct Stability {
+  double worstJumpPixels = 0.0;  // between consecutive frames, both converged
+  double worstRatio = 0.0;       // jump over the camera's own shift
+  double worstShift = 0.0;
+  uint64_t jumps = 0;            // vertex steps compared
+  uint64_t overBound = 0;
+  uint64_t flips = 0;            // vertices converged, not, converged (or the reverse) in three frames
+  uint64_t everConverged = 0;    // vertices converged in some frame
+};
+
+// The bound: the reflection may move twice as far as the camera's own motion
+// moves the reflector's surroundings (a reflection slides over the surface as
+// the eye moves, and a convex mirror's virtual images lie between its surface
+// and its focus, so they move with the surface's parallax), plus the solver's
+// tolerance of 0.25 px on each of the two frames.
+double jumpBound(double shift) { return 2.0 * shift + 0.5; }
+
+Stability measure(const Track& track, const std::vector<scene::Camera>& cameras, const std::vector<float>& shifts) {
+  Stability s;
+  const size_t frames = track.points.size();
+  for (size_t f = 0; f + 1 < frames; ++f)
+    for (size_t v = 0; v < track.points[f].size(); ++v) {
+      if (!track.converged[f][v] || !track.converged[f + 1][v]) continue;
+      glm::vec2 a, b;
+      if (!scene::projectToPixel(cameras[f], kWidth, kHeight, track.points[f][v], a) ||
+          !scene::projectToPixel(cameras[f + 1], kWidth, kHeight, track.points[f + 1][v], b))
+        continue;
+      const double jump = glm::distance(a, b);
+      ++s.jumps;
+      s.worstJumpPixels = std::max(s.worstJumpPixels, jump);
+      s.worstShift = std::max(s.worstShift, double(shifts[f]));
+      s.worstRatio = std::max(s.worstRatio, jump / std::max(double(shifts[f]), 1e-6));
+      s.overBound += jump > jumpBound(shifts[f]);
+    }
+  for (size_t v = 0; frames > 0 && v < track.points[0].size(); ++v) {
+    for (size_t f = 0; f < frames; ++f)
+      if (track.converged[f][v]) {
+        ++s.everConverged;
+        break;
+      }
+    for (size_t f = 0; f + 2 < frames; ++f)
+      if (track.converged[f][v] == track.converged[f + 2][v] && track.converged[f][v] != track.converged[f + 1][v]) {
+        ++s.flips;
+        break;
+      }
+  }
+  return s;
+}
+
+void print(const char* method, const char* reflector, const Stability& s) {
+  std::printf("%-7s %-14s worst jump %.2f px (camera's own shift up to %.2f px, worst jump/shift %.2f), %llu of "
+              "%llu steps over the bound, %llu of %llu vertices flip status\n",
+              method, reflector, s.worstJumpPixels, s.worstShift, s.worstRatio, (unsigned long long)s.overBound,
+              (unsigned long long)s.jumps, (unsigned long long)s.flips, (unsigned long long)s.everConverged);
+}
+
+// The kettle is the exception. Its body is smooth but for two creases: the
+// flat ring Newell's rim was replaced by, between body and lid, and the edge
+// of its flat bottom (engine/scene's teapot). There the path length is not
+// smooth, a vertex may have no stationary point or two, and the solver's
+// answer jumps or stops converging from frame to frame. Measured on lavapipe,
+// 2026-12-15, warm started: 860 of 154143 steps (0.56%) over the bound and 991
+// of the 15257 vertices that converged at all (6.5%) flipping, nearly all
+// with P within 0.12 m below the lid's top; with the arc start (warmStart
+// off) 3435 steps and 1692 vertices. The bounds are about 1.5x the
+// warm-started measurement.
+constexpr double kKettleJumpShare = 0.0085;
+constexpr double kKettleFlipShare = 0.0975;
+
+class DemoStabilityTest : public testing::GpuTest {};
+
+TEST_F(DemoStabilityTest, ReflectionsFollowTheCameraWithoutJumpsOrFlips) {
+  DemoOptions options;
+  options.width = kWidth;
+  options.height = kHeight;
+  options.shadowResolution = 128;
+  options.keepSolverResults = true;
+  DemoRenderer renderer(&ctx(), commandPool(), options);
+  const DemoScene& demo = renderer.demo();
+  const std::vector<reflection::ReflectorSetup> setups = demoReflectorSetups(demo);
+  std::vector<scene::Camera> cameras;
+  std::vector<Track> exact(setups.size());
+  for (uint32_t i = 0; i < kCameraFrames; ++i) {
+    const DemoFrame frame = renderer.render(kPoseFrame, kPoseFrame + i);
+    cameras.push_back(demo.scene.cameras.at(0));
+    ASSERT_EQ(frame.solves.size(), setups.size());
+    for (size_t r = 0; r < setups.size(); ++r) {
+      ASSERT_TRUE(frame.solves[r].onScreen) << "reflector " << r << " at camera frame " << kPoseFrame + i;
+      std::vector<glm::vec3>& points = exact[r].points.emplace_back();
+      std::vector<bool>& converged = exact[r].converged.emplace_back();
+      for (const gpu_shared::SolverResult& result : frame.solves[r].results) {
+        points.push_back(glm::vec3(result.pointLength));
+        converged.push_back(result.status == SPEC_SOLVER_CONVERGED);
+      }
+    }
+  }
+  const char* names[] = {"kettle", "chrome sphere", "concave mirror"};
+  for (size_t r = 0; r < setups.size(); ++r) {
+    std::vector<float> shifts;
+    for (size_t f = 0; f + 1 < cameras.size(); ++f)
+      shifts.push_back(cameraShift(cameras[f], cameras[f + 1], setups[r].boundsMin, setups[r].boundsMax));
+    const Stability s = measure(exact[r], cameras, shifts);
+    print("exact", names[r], s);
+    EXPECT_GT(s.jumps, 10000u) << names[r];
+    if (r == 0) {
+      EXPECT_LE(double(s.overBound), kKettleJumpShare * double(s.jumps));
+      EXPECT_LE(double(s.flips), kKettleFlipShare * double(s.everConverged));
+      continue;
+    }
+    EXPECT_EQ(s.overBound, 0u) << names[r] << ": worst jump " << s.worstJumpPixels << " px";
+    EXPECT_EQ(s.flips, 0u) << names[r];
+  }
+
+  // The chrome sphere by the reference (the exact reflection point, double
+  // precision) and by the environment map (the point whose mirror direction
+  // is V - O, as if V were infinitely far): the same figures, printed.
+  const reflection::Ellipsoid& sphere = setups[1].surface.ellipsoid;
+  Track reference, envmap;
+  for (const scene::Camera& camera : cameras) {
+    std::vector<glm::vec3>& refPoints = reference.points.emplace_back();
+    std::vector<bool>& refSeen = reference.converged.emplace_back();
+    std::vector<glm::vec3>& envPoints = envmap.points.emplace_back();
+    std::vector<bool>& envSeen = envmap.converged.emplace_back();
+    for (const scene::Instance& instance : demo.scene.instances)
+      for (const scene::Vertex& vertex : demo.scene.meshes[instance.mesh].vertices) {
+        const glm::dvec3 v(instance.transform * glm::vec4(vertex.position, 1.0f));
+        const glm::dvec3 center(sphere.center);
+        const reflection::ExactReflection exactPoint =
+            reflection::exactSphereReflection(center, sphere.radii.x, glm::dvec3(camera.eye), v);
+        refPoints.push_back(glm::vec3(exactPoint.point));
+        refSeen.push_back(exactPoint.visible);
+        const reflection::ExactReflection far =
+            reflection::exactSphereReflection(center, sphere.radii.x, glm::dvec3(camera.eye), center + 1.0e4 * (v - center));
+        envPoints.push_back(glm::vec3(far.point));
+        envSeen.push_back(far.visible);
+      }
+  }
+  std::vector<float> shifts;
+  for (size_t f = 0; f + 1 < cameras.size(); ++f)
+    shifts.push_back(cameraShift(cameras[f], cameras[f + 1], setups[1].boundsMin, setups[1].boundsMax));
+  print("ref", names[1], measure(reference, cameras, shifts));
+  print("envmap", names[1], measure(envmap, cameras, shifts));
+}
+
+}  // namespace
+}  // namespace spec::demo
