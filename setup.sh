@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine, builds, and runs the sample or the tests.
-#   ./setup.sh run    install what is missing, build, render the sample scene to out/
-#                     (exact reflections, plus a sheet comparing them with the
-#                     environment map and the Embree reference)
+#   ./setup.sh run    install what is missing, build, render the animated sample
+#                     game scene to out/demo/ (numbered PNGs, a contact sheet,
+#                     comparison sheets with the environment map and the Embree
+#                     reference, and an MP4 when ffmpeg is installed)
 #   ./setup.sh test   install what is missing, build, run the whole test suite
 #   ./setup.sh build  install what is missing and build only
 #   ./setup.sh sanitize  build in build-sanitize/ with AddressSanitizer and
@@ -19,6 +20,7 @@ PACKAGES=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev libopenexr-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev libstb-dev nlohmann-json3-dev
+  libglfw3-dev  # specular demo --window only (its own executable)
 )
 # Only `sanitize` and `fuzz` need these: clang with libFuzzer and its sanitizer
 # runtimes (GCC's come with g++), and llvm-symbolizer for file:line in reports.
@@ -78,10 +80,8 @@ case "${1:-}" in
     build
     use_lavapipe_without_gpu
     mkdir -p out
-    "$BUILD_DIR/bin/specular" render --scene builtin --size 1024x768 --out out/sample.exr
-    "$BUILD_DIR/bin/specular" render --scene builtin --size 1024x768 --out out/sample.png
-    "$BUILD_DIR/bin/specular" render --scene builtin --size 512x512 --compare --out out/compare.png
-    echo "setup: wrote out/sample.exr, out/sample.png and out/compare.png"
+    "$BUILD_DIR/bin/specular" demo --frames 60 --size 480x270 --compare --out out/demo
+    echo "setup: wrote out/demo/ (frame_*.png, contact_sheet.png, compare_*.png; demo.mp4 with ffmpeg)"
     ;;
   test)
     install_packages "${PACKAGES[@]}"

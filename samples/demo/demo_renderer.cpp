@@ -66,10 +66,10 @@ DemoRenderer::~DemoRenderer() {
   if (raster_) reflection::destroyReflectionRenderer(ctx_->device, *raster_);
 }
 
-DemoFrame DemoRenderer::render(uint32_t frame, uint32_t cameraFrame) {
+DemoFrame DemoRenderer::render(uint32_t frame, const scene::Camera& viewer) {
   const auto start = std::chrono::steady_clock::now();
   poseDemoScene(demo_, frame);
-  demo_.scene.cameras.at(0) = demoCamera(cameraFrame);
+  demo_.scene.cameras.at(0) = viewer;
   const scene::Camera& camera = demo_.scene.cameras.at(0);
   DemoFrame out;
   out.frame = frame;

@@ -69,8 +69,9 @@ class DemoRenderer {
 
   DemoFrame render(uint32_t frame) { return render(frame, frame); }
   // Frame `frame` seen by the camera of frame `cameraFrame` (a camera move
-  // over a frozen scene).
-  DemoFrame render(uint32_t frame, uint32_t cameraFrame);
+  // over a frozen scene), or by `camera`.
+  DemoFrame render(uint32_t frame, uint32_t cameraFrame) { return render(frame, demoCamera(cameraFrame)); }
+  DemoFrame render(uint32_t frame, const scene::Camera& camera);
   // The scene as last posed, and its camera.
   const DemoScene& demo() const { return demo_; }
   const DemoOptions& options() const { return options_; }

@@ -16,7 +16,12 @@ add_executable(specular
   compare_command.cpp
   demo_command.cpp
   demo_outputs.cpp
+  demo_window_options.cpp
 )
 target_link_libraries(specular PRIVATE
   specular_scene specular_image specular_gpu specular_render specular_reference specular_solver
   specular_reflection_frame specular_envmap specular_demo PkgConfig::STB)
+# `specular demo --window` starts specular_demo_window from the same folder.
+if(TARGET specular_demo_window)
+  add_dependencies(specular specular_demo_window)
+endif()

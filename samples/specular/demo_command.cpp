@@ -17,6 +17,7 @@
 #include "samples/specular/compare_sheet.h"
 #include "samples/specular/compare_sheet_render.h"
 #include "samples/specular/demo_outputs.h"
+#include "samples/specular/demo_window_options.h"
 #include "samples/specular/gpu_session.h"
 #include "samples/specular/output_paths.h"
 #include "samples/specular/solver_arguments.h"
@@ -53,6 +54,8 @@ const char* kDemoHelp =
     "                         parent exists)\n"
     "  --compare              also write DIR/compare_K.png for the first, middle and last frame:\n"
     "                         exact, envmap and reference side by side, as render --compare\n"
+    "  --window               show the demo live in a window instead (needs a display;\n"
+    "                         `specular demo --window --help` lists its keys)\n"
     "%s"
     "  --warm-start on|off    exact: start each vertex's solve from its last frame's answer\n"
     "                         where still valid (default on)\n"
@@ -147,6 +150,16 @@ int runDemo(const std::vector<std::string>& argv) {
   std::vector<std::string> valueOptions = {"--frames", "--first", "--size",  "--method",      "--out",
                                            "--threads", "--device", "--warm-start", "--reuse-static"};
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
+  if (std::find(argv.begin(), argv.end(), "--window") != argv.end()) {
+    const demo::WindowOptions window = demo::windowOptions(argv);  // usage errors first
+    if (window.help) {
+      std::fputs(demo::windowHelp(), stdout);
+      return 0;
+    }
+    demo::requireDisplay();
+    std::fflush(stdout);
+    demo::execWindowProgram(argv);
+  }
   const Arguments args(argv, valueOptions, {"--compare", "--validate", "--help"});
   if (args.has("--help")) {
     std::printf(kDemoHelp, solverOptionsHelp().c_str());

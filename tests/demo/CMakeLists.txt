@@ -14,6 +14,10 @@ specular_add_test(specular_demo_cli_tests
   LIBS specular_image specular_scene)
 target_compile_definitions(specular_demo_cli_tests PRIVATE SPECULAR_CLI_PATH="$<TARGET_FILE:specular>")
 add_dependencies(specular_demo_cli_tests specular)
+if(TARGET specular_demo_window)
+  target_compile_definitions(specular_demo_cli_tests PRIVATE
+    SPECULAR_DEMO_WINDOW_PATH="$<TARGET_FILE:specular_demo_window>")
+endif()
 
 # Warm start and static reuse on the demo's path.
 specular_add_test(specular_demo_temporal_tests

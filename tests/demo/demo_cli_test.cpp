@@ -1,6 +1,8 @@
 // `specular demo` as a user runs it: bad options are one line naming the
 // option, exit code 2 and nothing written; a short run writes its numbered
 // frames, the contact sheet and the time summary.
+#include <stdlib.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -69,6 +71,28 @@ TEST(SpecularDemoCli, AShortRunWritesNumberedFramesAContactSheetAndTheSummary) {
   std::vector<std::string> expected = {"contact_sheet.png", "frame_00007.png", "frame_00008.png"};
   if (run.out.find("wrote " + out + "/demo.mp4") != std::string::npos) expected.insert(expected.begin(), "demo.mp4");
   EXPECT_EQ(folderEntries(out), expected);
+}
+
+// Without a display, --window is one line naming it (exit 1), after the
+// options were checked (exit 2 for nonsense); nothing is written.
+TEST(SpecularDemoCli, WindowWithoutADisplayIsAOneLineError) {
+  ::unsetenv("DISPLAY");
+  ::unsetenv("WAYLAND_DISPLAY");
+  const std::string folder = freshTestFolder("demo-window");
+  const CliRun run = runCli({"demo", "--window", "--size", "64x36"});
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_EQ(lineCount(run.err), 1u) << run.err;
+  EXPECT_NE(run.err.find("--window: no display"), std::string::npos) << run.err;
+  const CliRun writes = runCli({"demo", "--window", "--out", folder + "/x"});
+  EXPECT_EQ(writes.exitCode, 2) << writes.err;
+  EXPECT_NE(writes.err.find("--out: --window shows frames live and writes none"), std::string::npos) << writes.err;
+  const CliRun help = runCli({"demo", "--window", "--help"});
+  EXPECT_EQ(help.exitCode, 0) << help.err;
+  EXPECT_NE(help.out.find("Space pause"), std::string::npos) << help.out;
+  EXPECT_TRUE(folderIsEmpty(folder));
+#ifdef SPECULAR_DEMO_WINDOW_PATH
+  EXPECT_TRUE(fs::exists(SPECULAR_DEMO_WINDOW_PATH)) << "the windowed program is built beside specular";
+#endif
 }
 
 }  // namespace
