@@ -268,6 +268,8 @@ void recordRenderHost(VkCommandBuffer cmd, RenderHost& host, const render::Rende
   frame.colorView = targets.color.view;
   frame.timestampPool = timestamps;
   frame.firstTimestamp = firstTimestamp;
+  frame.verticesChanged = host.verticesChanged ? VK_TRUE : VK_FALSE;
+  if (host.frameStructSize != 0) frame.structSize = host.frameStructSize;
   // The mask source becomes a texture, the colour target is handed over as
   // the table in reflections.h says, and all come back to the uses
   // frame_targets.h promises.

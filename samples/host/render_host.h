@@ -59,6 +59,11 @@ struct RenderHost {
   std::vector<float> layerMatrices;             // 16 per shadow layer
   SpecularMaskSource maskSource = SPECULAR_MASK_SOURCE_ID_IMAGE;
   SpecularFrameStats lastStats{SPECULAR_STRUCT_TYPE_FRAME_STATS, sizeof(SpecularFrameStats)};
+  // The next recorded frame's SpecularFrameDesc::verticesChanged (the host
+  // rewrote vertex data), and its structSize (0: this header's; a smaller one
+  // is what a host built against an older header passes).
+  bool verticesChanged = false;
+  uint32_t frameStructSize = 0;
 };
 
 // A context description on `ctx`'s device (instance, devices, queue family,

@@ -10,6 +10,7 @@ specular_add_test(specular_api_tests
     composite_test.cpp
     api_requirements_test.cpp
     api_test_host.cpp
+    api_temporal_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp
   LIBS specular_render_host specular_reflection_frame specular_reference specular_image
        specular_test_support
