@@ -80,7 +80,7 @@ case "${1:-}" in
     build
     use_lavapipe_without_gpu
     mkdir -p out
-    "$BUILD_DIR/bin/specular" demo --frames 60 --size 480x270 --compare --out out/demo
+    "$BUILD_DIR/bin/specular" demo --first 60 --frames 120 --size 480x270 --compare --out out/demo
     echo "setup: wrote out/demo/ (frame_*.png, contact_sheet.png, compare_*.png; demo.mp4 with ffmpeg)"
     ;;
   test)
