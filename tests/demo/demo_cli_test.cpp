@@ -69,7 +69,8 @@ TEST(SpecularDemoCli, AShortRunWritesNumberedFramesAContactSheetAndTheSummary) {
   EXPECT_NE(run.out.find("none: 2 frames, frame time median "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find(", p95 "), std::string::npos) << run.out;
   std::vector<std::string> expected = {"contact_sheet.png", "frame_00007.png", "frame_00008.png"};
-  if (run.out.find("wrote " + out + "/demo.mp4") != std::string::npos) expected.insert(expected.begin(), "demo.mp4");
+  // An MP4 too where ffmpeg is on PATH (folderEntries sorts the names).
+  if (run.out.find("wrote " + out + "/demo.mp4") != std::string::npos) expected.insert(expected.begin() + 1, "demo.mp4");
   EXPECT_EQ(folderEntries(out), expected);
 }
 
