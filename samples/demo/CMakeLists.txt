@@ -6,6 +6,11 @@ target_link_libraries(specular_demo
   PUBLIC specular_reflection_frame specular_render_host specular_render specular_scene specular_gpu
          specular_solver specular_reflector_shape specular_reference specular_image)
 
+# build/bin/specular_demo_timing: the exact method over the demo's path with
+# and without temporal reuse, in turn in one process (README, "The demo").
+add_executable(specular_demo_timing demo_timing.cpp)
+target_link_libraries(specular_demo_timing PRIVATE specular_demo specular_gpu)
+
 # `specular demo --window`: the demo live in a GLFW window, its own executable
 # so that the headless tool needs neither GLFW nor a display. Built whenever
 # GLFW is installed (setup.sh installs libglfw3-dev), so CI compiles it.
