@@ -5,8 +5,9 @@
 // median frame wall time, the median GPU time of the solve (the module's first
 // two timestamps) and the iterations per converged vertex, then the ratios.
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,13 +39,23 @@ void record(Run& run, const spec::demo::DemoFrame& frame) {
       }
 }
 
+// The whole of `text` as an integer in [min, max], or an error naming `name`.
+uint32_t parseCount(const char* text, const char* name, uint32_t min, uint32_t max) {
+  uint32_t value = 0;
+  const char* end = text + std::strlen(text);
+  const auto [ptr, ec] = std::from_chars(text, end, value);
+  if (ec != std::errc() || ptr != end || value < min || value > max)
+    spec::fail(name, std::string("'") + text + "' is not an integer from " + std::to_string(min) + " to " +
+                         std::to_string(max));
+  return value;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const uint32_t frames = argc > 1 ? uint32_t(std::strtoul(argv[1], nullptr, 10)) : 30;
-    const uint32_t first = argc > 2 ? uint32_t(std::strtoul(argv[2], nullptr, 10)) : 60;
-    if (frames < 2 || frames > 10000) spec::fail("FRAMES", "expected 2..10000");
+    const uint32_t frames = argc > 1 ? parseCount(argv[1], "FRAMES", 2, 10000) : 30;
+    const uint32_t first = argc > 2 ? parseCount(argv[2], "FIRST", 0, 1000000) : 60;
     spec::gpu::Context ctx = spec::gpu::createContext({});
     VkCommandPool pool = spec::gpu::createCommandPool(ctx.device, ctx.queueFamily);
     Run runs[] = {{"warm start + static reuse", true, {}, {}}, {"arc start, no reuse", false, {}, {}}};
