@@ -12,6 +12,7 @@ add_library(specular_reflections
   frame_plan.cpp
   frame_record.cpp
   frame_slot.cpp
+  temporal_reuse.cpp
   host_instance.cpp
   own_shadows.cpp
   requirements.cpp

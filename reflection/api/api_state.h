@@ -47,6 +47,19 @@ struct Deferred {
   std::function<void()> release;
 };
 
+// What the slot's last solve of a reflector was made from (temporal_reuse.h):
+// its `local` and `results` hold the positions and answers of these inputs.
+struct SolvedInputs {
+  bool valid = false;
+  VkBuffer local = VK_NULL_HANDLE;    // the buffers then (growing replaces them)
+  VkBuffer results = VK_NULL_HANDLE;
+  SpecularReflectorShape shape = nullptr;
+  glm::mat4 reflectorToWorld{1.0f};
+  std::vector<const SpecularMesh_T*> meshes;  // per instance: the vertex numbering
+  std::vector<glm::mat4> objectToWorld;       // per instance
+  gpu_shared::SolverParams params{};          // eye, view scale, shape (flags cleared)
+};
+
 // What one reflector needs in one frame slot (grown, never shrunk).
 struct SlotReflector {
   gpu::Buffer local;      // vec4 per world vertex, the reflector's own space
@@ -59,6 +72,7 @@ struct SlotReflector {
   gpu::Buffer edgeWork;      // uint32 per triangle of every instance: those the edge pass works on
   gpu::Buffer edgeDispatch;  // uvec4 per instance: VkDispatchIndirectCommand and the count
   gpu::Buffer edgeStats;     // SpecularEdgeStats of the last frame
+  SolvedInputs solved;
 };
 
 // The module's own shadow maps in one slot (SpecularContextDesc::

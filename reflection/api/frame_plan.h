@@ -35,6 +35,10 @@ struct PlannedReflector {
   std::vector<uint8_t> solves;
   // A sphere mirror seen from outside: world centre and radius (w 0 otherwise).
   glm::vec4 convexSphere{0.0f};
+  // Temporal reuse (temporal_reuse.h): the slot's last solution is used as it
+  // is (no transform or solve recorded), or positions are compared with it.
+  bool reuseSolution = false;
+  bool trackMotion = false;
   float depthScale = 1.0f;
   uint32_t drawEntry = 0;  // its HostInstance
   VkDescriptorSet computeSet = VK_NULL_HANDLE;

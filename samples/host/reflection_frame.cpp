@@ -69,6 +69,8 @@ void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer
   hostOptions.edges = options.edges;
   hostOptions.meshCubeFaceSize = options.meshCubeFaceSize;
   hostOptions.disabledSkipRules = options.disabledSkipRules;
+  hostOptions.warmStart = options.warmStart;
+  hostOptions.reuseStaticSolutions = options.reuseStaticSolutions;
   hostOptions.reflectors = std::move(setups);
   r.exact = host::createRenderHost(ctx, pool, *r.renderer, *r.scene, hostOptions);
   r.worldVertices = worldVertexLayout(*r.scene).count;

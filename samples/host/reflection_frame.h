@@ -59,6 +59,9 @@ struct ReflectionRenderOptions {
   bool keepSolverResults = true;
   // Exact: SPECULAR_SKIP_* rules turned off (to time them or test without them).
   uint32_t disabledSkipRules = 0;
+  // Exact: the module's temporal reuse across frames (render_host.h).
+  bool warmStart = false;
+  bool reuseStaticSolutions = false;
 };
 
 struct ReflectorSolve {

@@ -36,6 +36,9 @@ struct RenderHostOptions {
   uint32_t maxIterations = 0;  // 0: the module's default
   float tolerancePixels = 0.0f;
   SpecularEdges edges = SPECULAR_EDGES_CLIP_AND_REFINE;  // between the reflected vertices
+  // The module's temporal reuse (SpecularContextDesc::warmStart, reuseStaticSolutions).
+  bool warmStart = false;
+  bool reuseStaticSolutions = false;
   uint32_t meshCubeFaceSize = 256;
   VkFormat colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // engine/render's colour target
   // ID_IMAGE: the renderer's instance ids (exact); DEPTH: its depth buffer.
@@ -66,6 +69,11 @@ struct RenderHost {
   // Handed to every frame (SpecularFrameDesc::passRecorded), e.g. by a benchmark.
   PFN_specularPassRecorded passRecorded = nullptr;
   void* passRecordedUserData = nullptr;
+  // The next recorded frame's SpecularFrameDesc::verticesChanged (the host
+  // rewrote vertex data), and its structSize (0: this header's; a smaller one
+  // is what a host built against an older header passes).
+  bool verticesChanged = false;
+  uint32_t frameStructSize = 0;
 };
 
 // A context description on `ctx`'s device (instance, devices, queue family,

@@ -9,5 +9,6 @@ int runRender(const std::vector<std::string>& args);
 int runSolve(const std::vector<std::string>& args);
 int runCompare(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+int runDemo(const std::vector<std::string>& args);
 
 }  // namespace spec::cli
