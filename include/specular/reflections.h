@@ -173,6 +173,8 @@ uint32_t specularGetVersion(void);
 
 /* ------------------------------------------------------------------ results */
 
+/* Every enum ends in a _MAX_ENUM of 0x7fffffff, as Vulkan's do: it is a
+ * 32-bit int, and any value a host stores in it can be read and refused. */
 typedef enum SpecularResult {
   SPECULAR_SUCCESS = 0,
   SPECULAR_ERROR_INVALID_ARGUMENT = -1,     /* a null, out-of-range or inconsistent input */
@@ -184,7 +186,8 @@ typedef enum SpecularResult {
   SPECULAR_ERROR_STRUCT_VERSION = -7,       /* an unknown sType or a structSize too small */
   SPECULAR_ERROR_NOT_STAR_SHAPED = -8,      /* a mesh reflector is not star-shaped around O */
   SPECULAR_ERROR_NOT_IMPLEMENTED = -9,      /* a valid request this version does not do */
-  SPECULAR_ERROR_INTERNAL = -10
+  SPECULAR_ERROR_INTERNAL = -10,
+  SPECULAR_RESULT_MAX_ENUM = 0x7fffffff
 } SpecularResult;
 
 /* A static English name ("SPECULAR_ERROR_INVALID_ARGUMENT"). Thread-safe. */
@@ -195,7 +198,8 @@ const char* specularResultName(SpecularResult result);
 typedef enum SpecularLogLevel {
   SPECULAR_LOG_ERROR = 0,  /* the reason of a failed call */
   SPECULAR_LOG_WARNING = 1,
-  SPECULAR_LOG_INFO = 2
+  SPECULAR_LOG_INFO = 2,
+  SPECULAR_LOG_LEVEL_MAX_ENUM = 0x7fffffff
 } SpecularLogLevel;
 
 /* One line, no trailing newline, valid during the call only. Called on the
@@ -215,7 +219,8 @@ typedef enum SpecularStructType {
   SPECULAR_STRUCT_TYPE_MESH_DESC = 3,
   SPECULAR_STRUCT_TYPE_REFLECTOR_SHAPE_DESC = 4,
   SPECULAR_STRUCT_TYPE_FRAME_DESC = 5,
-  SPECULAR_STRUCT_TYPE_FRAME_STATS = 6
+  SPECULAR_STRUCT_TYPE_FRAME_STATS = 6,
+  SPECULAR_STRUCT_TYPE_MAX_ENUM = 0x7fffffff
 } SpecularStructType;
 
 /* ------------------------------------------------------------------ handles */
@@ -272,12 +277,14 @@ SpecularResult specularEnableRequiredFeatures(VkPhysicalDeviceFeatures* features
 
 typedef enum SpecularMaskSource {
   SPECULAR_MASK_SOURCE_DEPTH = 0,    /* the host's depth image (see the table above) */
-  SPECULAR_MASK_SOURCE_ID_IMAGE = 1  /* an R32_UINT image holding maskId on reflector pixels */
+  SPECULAR_MASK_SOURCE_ID_IMAGE = 1, /* an R32_UINT image holding maskId on reflector pixels */
+  SPECULAR_MASK_SOURCE_MAX_ENUM = 0x7fffffff
 } SpecularMaskSource;
 
 typedef enum SpecularSolver {
   SPECULAR_SOLVER_ROBUST = 0, /* damped Newton in the tangent plane (default) */
-  SPECULAR_SOLVER_RH06 = 1    /* the paper's triangle secant method */
+  SPECULAR_SOLVER_RH06 = 1,   /* the paper's triangle secant method */
+  SPECULAR_SOLVER_MAX_ENUM = 0x7fffffff
 } SpecularSolver;
 
 /* What is drawn between the reflected vertices (added in version 0.3). */
@@ -293,8 +300,9 @@ typedef enum SpecularEdges {
    * vertex slots, three per source triangle plus 768 per instance, and what
    * does not fit is left out; the solves on edges use the robust solver.) */
   SPECULAR_EDGES_CLIP = 1,    /* cut, but every edge a straight chord */
-  SPECULAR_EDGES_VERTICES = 2 /* the paper's: a triangle is drawn only when its three
-                                 vertices reflect, with straight edges */
+  SPECULAR_EDGES_VERTICES = 2, /* the paper's: a triangle is drawn only when its three
+                                  vertices reflect, with straight edges */
+  SPECULAR_EDGES_MAX_ENUM = 0x7fffffff
 } SpecularEdges;
 
 typedef struct SpecularContextDesc {
@@ -506,7 +514,8 @@ void specularDestroyMesh(SpecularContext context, SpecularMesh mesh);
 typedef enum SpecularReflectorKind {
   SPECULAR_REFLECTOR_SPHERE = 0,    /* closed form: centre, radius */
   SPECULAR_REFLECTOR_ELLIPSOID = 1, /* closed form: centre, axes, radii */
-  SPECULAR_REFLECTOR_MESH = 2       /* a star-shaped mesh: the cube map of r(d) around origin */
+  SPECULAR_REFLECTOR_MESH = 2,      /* a star-shaped mesh: the cube map of r(d) around origin */
+  SPECULAR_REFLECTOR_KIND_MAX_ENUM = 0x7fffffff
 } SpecularReflectorKind;
 
 /* A reflector's shape in its own (object) space; it moves with the

@@ -47,6 +47,20 @@ struct Module {
 
 }  // namespace
 
+gpu::GraphicsPipelineDesc reflectedSceneState(VkPipelineCache cache, VkFormat depthStencilFormat) {
+  gpu::GraphicsPipelineDesc desc;
+  desc.colorFormats = {kReflectionFormat};
+  desc.depthFormat = depthStencilFormat;
+  desc.stencilFormat = depthStencilFormat;
+  desc.cache = cache;
+  desc.cullMode = VK_CULL_MODE_NONE;
+  desc.depthCompare = VK_COMPARE_OP_LESS;
+  desc.stencilTest = true;
+  desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
+  desc.stencilBack = desc.stencilFront;
+  return desc;
+}
+
 Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat colorFormat,
                           VkFormat depthStencilFormat, SpecularMaskSource maskSource,
                           const VkAllocationCallbacks* cb) {
@@ -149,18 +163,11 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     p.mask = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   {
-    // The reflected scene, depth from |PV|, inside the stencil. Reflection
-    // reverses orientation and open meshes are two-sided: no culling.
     Module vertex(device, spv_host_reflected_vert, cb);
     Module fragment(device, spv_host_reflected_frag, cb);
-    gpu::GraphicsPipelineDesc desc = moduleTarget;
+    gpu::GraphicsPipelineDesc desc = reflectedSceneState(cache, depthStencilFormat);
     desc.vertexShader = vertex.module;
     desc.fragmentShader = fragment.module;
-    desc.cullMode = VK_CULL_MODE_NONE;
-    desc.depthCompare = VK_COMPARE_OP_LESS;
-    desc.stencilTest = true;
-    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
-    desc.stencilBack = desc.stencilFront;
     p.reflected = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   {

@@ -2,6 +2,7 @@
 // The host-API passes' descriptor layouts and pipelines, created once per
 // context for the host's colour format and the module's depth-stencil format.
 // Internal to reflection/api.
+#include "engine/gpu/pipeline.h"
 #include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
@@ -10,6 +11,12 @@ namespace spec::reflection::api {
 
 inline constexpr VkFormat kReflectionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 inline constexpr VkFormat kBackDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+// The reflected scene's fixed state, shaders left out (its own pass and the
+// edge pass's extra triangles draw with it): the module's reflection target,
+// depth from |PV| tested LESS, only where the stencil is 1, and no culling
+// (reflection reverses orientation, and open meshes are two-sided).
+gpu::GraphicsPipelineDesc reflectedSceneState(VkPipelineCache cache, VkFormat depthStencilFormat);
 
 // Every object with `callbacks` (the host's, or null), kept for destroyPipelines.
 Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat colorFormat,

@@ -71,18 +71,9 @@ VkPipeline drawPipeline(SpecularContext_T& c) {
   gpu::ScopeExit releaseVertex([&] { vkDestroyShaderModule(c.gpu.device, vertex, cb); });
   VkShaderModule fragment = gpu::createShaderModule(c.gpu.device, spv_host_reflected_frag, cb);
   gpu::ScopeExit releaseFragment([&] { vkDestroyShaderModule(c.gpu.device, fragment, cb); });
-  gpu::GraphicsPipelineDesc desc;
-  desc.colorFormats = {kReflectionFormat};
-  desc.depthFormat = c.depthStencilFormat;
-  desc.stencilFormat = c.depthStencilFormat;
-  desc.cache = c.desc.pipelineCache;
+  gpu::GraphicsPipelineDesc desc = reflectedSceneState(c.desc.pipelineCache, c.depthStencilFormat);
   desc.vertexShader = vertex;
   desc.fragmentShader = fragment;
-  desc.cullMode = VK_CULL_MODE_NONE;
-  desc.depthCompare = VK_COMPARE_OP_LESS;
-  desc.stencilTest = true;
-  desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
-  desc.stencilBack = desc.stencilFront;
   e.draw = gpu::createGraphicsPipeline(c.gpu.device, e.drawLayout, desc, cb);
   return e.draw;
 }

@@ -193,6 +193,7 @@ const char* specularResultName(SpecularResult result) {
     case SPECULAR_ERROR_NOT_STAR_SHAPED: return "SPECULAR_ERROR_NOT_STAR_SHAPED";
     case SPECULAR_ERROR_NOT_IMPLEMENTED: return "SPECULAR_ERROR_NOT_IMPLEMENTED";
     case SPECULAR_ERROR_INTERNAL: return "SPECULAR_ERROR_INTERNAL";
+    case SPECULAR_RESULT_MAX_ENUM: break;  // not a result
   }
   return "SPECULAR_ERROR_UNKNOWN";
 }
