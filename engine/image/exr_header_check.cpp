@@ -110,7 +110,8 @@ void checkChannels(const std::string& path, HeaderReader value, const ExrHeaderL
 // and reads width x height pixels whatever the declared size.
 void checkPreview(const std::string& path, const std::string& name, HeaderReader value) {
   const uint64_t width = uint32_t(value.int32()), height = uint32_t(value.int32());
-  if (width * height * 4 != value.left())
+  // width * height fits 64 bits; times 4 it could wrap (2^31 x 2^31 to 0).
+  if (value.left() % 4 != 0 || width * height != value.left() / 4)
     fail(path, "preview '" + name + "' of " + std::to_string(width) + "x" + std::to_string(height) +
                    " pixels does not fill its declared size");
 }

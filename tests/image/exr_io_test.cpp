@@ -169,6 +169,14 @@ TEST(Exr, HeadersThatDeclareMoreThanTheFileHoldsAreRefused) {
       << kExrStart + exrAttribute("preview", "preview", littleEndian32({30000, 30000})) + '\0';
   expectErrorNaming(preview, "preview 'preview' of 30000x30000 pixels does not fill its declared size",
                     [&] { readExr(preview); });
+  // 2^31 x 2^31 pixels of 4 bytes is 2^64 bytes: a product that wraps to 0
+  // must not pass for an empty preview.
+  const std::string wrapping = folder.file("wrapping_preview.exr");
+  std::ofstream(wrapping, std::ios::binary)
+      << kExrStart + exrAttribute("preview", "preview", littleEndian32({int32_t(0x80000000u), int32_t(0x80000000u)})) +
+             '\0';
+  expectErrorNaming(wrapping, "preview 'preview' of 2147483648x2147483648 pixels does not fill its declared size",
+                    [&] { readExr(wrapping); });
   const std::string strings = folder.file("strings.exr");
   std::ofstream(strings, std::ios::binary)
       << kExrStart + exrAttribute("multiView", "stringvector", littleEndian32({1 << 30}) + "left") + '\0';
