@@ -45,14 +45,20 @@ struct Module {
   VkShaderModule module;
 };
 
-}  // namespace
-
-gpu::GraphicsPipelineDesc reflectedSceneState(VkPipelineCache cache, VkFormat depthStencilFormat) {
+// Drawing into reflected radiance with the module's depth-stencil.
+gpu::GraphicsPipelineDesc moduleTargetState(VkPipelineCache cache, VkFormat depthStencilFormat) {
   gpu::GraphicsPipelineDesc desc;
   desc.colorFormats = {kReflectionFormat};
   desc.depthFormat = depthStencilFormat;
   desc.stencilFormat = depthStencilFormat;
   desc.cache = cache;
+  return desc;
+}
+
+}  // namespace
+
+gpu::GraphicsPipelineDesc reflectedSceneState(VkPipelineCache cache, VkFormat depthStencilFormat) {
+  gpu::GraphicsPipelineDesc desc = moduleTargetState(cache, depthStencilFormat);
   desc.cullMode = VK_CULL_MODE_NONE;
   desc.depthCompare = VK_COMPARE_OP_LESS;
   desc.stencilTest = true;
@@ -126,11 +132,7 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     p.cubeBuild = gpu::createComputePipeline(device, p.cubeBuildLayout, build.module, nullptr,
                                              "main", cache, cb);
   }
-  gpu::GraphicsPipelineDesc moduleTarget;  // reflected radiance + the module's depth-stencil
-  moduleTarget.colorFormats = {kReflectionFormat};
-  moduleTarget.depthFormat = depthStencilFormat;
-  moduleTarget.stencilFormat = depthStencilFormat;
-  moduleTarget.cache = cache;
+  const gpu::GraphicsPipelineDesc moduleTarget = moduleTargetState(cache, depthStencilFormat);
   Module reflector(device, spv_host_reflector_vert, cb);
   {
     // The frontmost back faces (front faces culled), depth only. Only the
