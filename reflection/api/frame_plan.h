@@ -46,6 +46,10 @@ struct PlannedReflector {
   SolverBindings solverSet;
   VkDescriptorSet meshSet = VK_NULL_HANDLE;
   VkDescriptorSet textureSet = VK_NULL_HANDLE;
+
+  // Its vertices are transformed and solved this frame (not off screen, not
+  // a reused solution).
+  bool solvesNow() const { return onScreen && !reuseSolution; }
 };
 
 struct FramePlan {
@@ -66,6 +70,11 @@ struct FramePlan {
   std::vector<PlannedReflector> reflectors;
   uint32_t lightCount = 0;
   std::optional<OwnShadowFrame> ownShadows;  // the module's own shadow maps this frame
+
+  // One past host instance `instance`'s last world vertex.
+  uint32_t vertexEnd(uint32_t instance) const {
+    return instance + 1 < firstVertex.size() ? firstVertex[instance + 1] : worldVertices;
+  }
 };
 
 // Throws ApiError (INVALID_ARGUMENT and the field) for a bad description.

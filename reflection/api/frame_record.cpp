@@ -137,11 +137,11 @@ class Recorder {
   // and its answers back to world space.
   // A reflector that reuses the slot's last solution (temporal_reuse.h) records
   // none of it: its positions and answers are already in its buffers.
-  static bool solvesNow(const PlannedReflector& x) { return x.onScreen && !x.reuseSolution; }
 
   void solve() {
     fillSkipped();
-    if (std::none_of(plan_.reflectors.begin(), plan_.reflectors.end(), solvesNow)) {
+    if (std::none_of(plan_.reflectors.begin(), plan_.reflectors.end(),
+                    [](const PlannedReflector& x) { return x.solvesNow(); })) {
       // The answers of the slot's last frame, for this frame's reads.
       gpu::memoryBarrier(cmd_, kCompute, kStorageWrite,
                          kCompute | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
@@ -152,7 +152,7 @@ class Recorder {
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
     bindCompute(p_.transform);
     for (const PlannedReflector& x : plan_.reflectors) {
-      if (!solvesNow(x)) continue;
+      if (!x.solvesNow()) continue;
       for (uint32_t i = 0; i < f_.instanceCount; ++i) {
         if (!x.solves[i]) continue;
         bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
@@ -167,7 +167,7 @@ class Recorder {
     }
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead);
     for (const PlannedReflector& x : plan_.reflectors) {
-      if (!solvesNow(x)) continue;
+      if (!x.solvesNow()) continue;
       for (const auto& [first, end] : solvedRuns(x)) {
         gpu_shared::SolverParams params = x.params;
         params.counts = glm::uvec2(end, first);
@@ -177,7 +177,7 @@ class Recorder {
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
     bindCompute(p_.resultsToWorld);
     for (const PlannedReflector& x : plan_.reflectors) {
-      if (!solvesNow(x) || !x.cubeMap) continue;  // analytic ones were solved in world space
+      if (!x.solvesNow() || !x.cubeMap) continue;  // analytic ones were solved in world space
       bindComputeSets(VK_NULL_HANDLE, x.computeSet);
       gpu_shared::HostComputePush push{};
       push.objectToLocal = x.localToWorld;
@@ -191,17 +191,14 @@ class Recorder {
                        kStorageRead | VK_ACCESS_2_TRANSFER_READ_BIT);
   }
 
-  uint32_t vertexEnd(uint32_t instance) const {
-    return instance + 1 < f_.instanceCount ? plan_.firstVertex[instance + 1] : plan_.worldVertices;
-  }
-
   // The world-vertex ranges [first, end) of consecutive solved instances.
   std::vector<std::pair<uint32_t, uint32_t>> solvedRuns(const PlannedReflector& x) const {
     std::vector<std::pair<uint32_t, uint32_t>> runs;
     for (uint32_t i = 0; i < f_.instanceCount; ++i) {
-      if (!x.solves[i] || vertexEnd(i) == plan_.firstVertex[i]) continue;
-      if (!runs.empty() && runs.back().second == plan_.firstVertex[i]) runs.back().second = vertexEnd(i);
-      else runs.emplace_back(plan_.firstVertex[i], vertexEnd(i));
+      const uint32_t first = plan_.firstVertex[i], end = plan_.vertexEnd(i);
+      if (!x.solves[i] || end == first) continue;
+      if (!runs.empty() && runs.back().second == first) runs.back().second = end;
+      else runs.emplace_back(first, end);
     }
     return runs;
   }
@@ -213,12 +210,13 @@ class Recorder {
     bool filled = false;
     for (uint32_t r = 0; r < plan_.reflectors.size(); ++r) {
       const PlannedReflector& x = plan_.reflectors[r];
-      if (!solvesNow(x)) continue;  // a reused solution has its fills already
+      if (!x.solvesNow()) continue;  // a reused solution has its fills already
       for (uint32_t i = 0; i < f_.instanceCount; ++i) {
-        if (x.solves[i] || vertexEnd(i) == plan_.firstVertex[i]) continue;
+        const uint32_t first = plan_.firstVertex[i], end = plan_.vertexEnd(i);
+        if (x.solves[i] || end == first) continue;
         constexpr VkDeviceSize kResult = sizeof(gpu_shared::SolverResult);
-        vkCmdFillBuffer(cmd_, slot_.reflectors[r].results.buffer, plan_.firstVertex[i] * kResult,
-                        (vertexEnd(i) - plan_.firstVertex[i]) * kResult, SPEC_SOLVER_NO_REFLECTION);
+        vkCmdFillBuffer(cmd_, slot_.reflectors[r].results.buffer, first * kResult, (end - first) * kResult,
+                        SPEC_SOLVER_NO_REFLECTION);
         filled = true;
       }
     }
@@ -489,10 +487,8 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
       onScreen += x.onScreen ? 1 : 0;
       reused += x.onScreen && x.reuseSolution ? 1 : 0;
       warm += x.onScreen && (x.params.flags & SPEC_SOLVER_WARM_USE) != 0 ? 1 : 0;
-      for (uint32_t i = 0; x.onScreen && !x.reuseSolution && i < plan.firstVertex.size(); ++i) {
-        const uint32_t end = i + 1 < plan.firstVertex.size() ? plan.firstVertex[i + 1] : plan.worldVertices;
-        if (x.solves[i]) solved += end - plan.firstVertex[i];
-      }
+      for (uint32_t i = 0; x.solvesNow() && i < plan.firstVertex.size(); ++i)
+        if (x.solves[i]) solved += plan.vertexEnd(i) - plan.firstVertex[i];
     }
     slot.recorded = true;
     if (stats) {

@@ -70,7 +70,7 @@ void rememberSolves(SpecularContext_T& c, const FramePlan& plan) {
   const SpecularFrameDesc& f = *plan.frame;
   for (uint32_t r = 0; r < plan.reflectors.size(); ++r) {
     const PlannedReflector& x = plan.reflectors[r];
-    if (!x.onScreen || x.reuseSolution) continue;
+    if (!x.solvesNow()) continue;
     SlotReflector& buffers = slot.reflectors[r];
     SolvedInputs& last = buffers.solved;
     last.valid = true;
