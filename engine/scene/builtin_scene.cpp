@@ -32,16 +32,6 @@ Camera camera(const std::string& name, glm::vec3 eye, glm::vec3 target, float yf
   return c;
 }
 
-Light pointLight(const std::string& name, glm::vec3 position, glm::vec3 color, float intensity) {
-  Light light;
-  light.name = name;
-  light.type = LightType::Point;
-  light.position = position;
-  light.color = color;
-  light.intensity = intensity;
-  return light;
-}
-
 void addRoom(Scene& scene) {
   const uint32_t plane = addMesh(scene, makePlane(6.0f, 32), "room plane");
   const uint32_t floor = addMaterial(scene, "floor", {0.60f, 0.55f, 0.45f}, 0.0f, 0.9f);
@@ -136,7 +126,7 @@ Scene makeBuiltinScene() {
   addTeapot(scene);
   addNeighbours(scene);
 
-  scene.lights.push_back(pointLight("ceiling bulb", {0.9f, 2.4f, 1.2f}, {1.0f, 0.95f, 0.85f}, 6.0f));
+  addPointLight(scene, "ceiling bulb", {0.9f, 2.4f, 1.2f}, {1.0f, 0.95f, 0.85f}, 6.0f);
   Light spot;
   spot.name = "spot on the teapot";
   spot.type = LightType::Spot;
@@ -147,13 +137,7 @@ Scene makeBuiltinScene() {
   spot.innerConeAngle = 0.25f;
   spot.outerConeAngle = 0.4f;
   scene.lights.push_back(spot);
-  Light sun;
-  sun.name = "sun";
-  sun.type = LightType::Directional;
-  sun.direction = glm::normalize(glm::vec3(-0.35f, -1.0f, -0.25f));
-  sun.color = {1.0f, 0.97f, 0.9f};
-  sun.intensity = 1.5f;
-  scene.lights.push_back(sun);
+  addDirectionalLight(scene, "sun", {-0.35f, -1.0f, -0.25f}, 1.5f).color = {1.0f, 0.97f, 0.9f};
 
   const glm::vec3 teapot(0.0f, kTableHeight + 0.16f, 0.0f);
   // From the front right, so the touching sphere (on +Z) stands left of the body.
@@ -174,13 +158,8 @@ Scene makeMirrorSphereScene(float radius, glm::vec3 center) {
   sphere.reflector = Reflector{ReflectorShape::Sphere, center};
   addInstance(scene, "red box", addMesh(scene, makeBox(glm::vec3(0.4f)), "box"), red,
               translation({center.x + radius + 1.0f, 0.4f, center.z - 0.5f}));
-  scene.lights.push_back(pointLight("lamp", center + glm::vec3(2, 3, 2), glm::vec3(1.0f), 20.0f));
-  Light sun;
-  sun.name = "sun";
-  sun.type = LightType::Directional;
-  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.2f));
-  sun.intensity = 1.0f;
-  scene.lights.push_back(sun);
+  addPointLight(scene, "lamp", center + glm::vec3(2, 3, 2), glm::vec3(1.0f), 20.0f);
+  addDirectionalLight(scene, "sun", {0.3f, -1.0f, -0.2f}, 1.0f);
   scene.cameras.push_back(camera("default", center + glm::vec3(0, 1, 3.0f + 2.0f * radius), center, 45.0f));
   return scene;
 }

@@ -36,6 +36,25 @@ Instance& addMeshInstance(Scene& scene, const std::string& name, Mesh mesh, uint
   return addInstance(scene, name, meshIndex, material, transform);
 }
 
+Light& addPointLight(Scene& scene, const std::string& name, glm::vec3 position, glm::vec3 color, float intensity) {
+  Light& light = scene.lights.emplace_back();
+  light.name = name;
+  light.type = LightType::Point;
+  light.position = position;
+  light.color = color;
+  light.intensity = intensity;
+  return light;
+}
+
+Light& addDirectionalLight(Scene& scene, const std::string& name, glm::vec3 direction, float intensity) {
+  Light& light = scene.lights.emplace_back();
+  light.name = name;
+  light.type = LightType::Directional;
+  light.direction = glm::normalize(direction);
+  light.intensity = intensity;
+  return light;
+}
+
 glm::mat4 translation(glm::vec3 offset) { return glm::translate(glm::mat4(1.0f), offset); }
 
 }  // namespace spec::scene

@@ -22,6 +22,13 @@ Instance& addInstance(Scene& scene, const std::string& name, uint32_t mesh, uint
 Instance& addMeshInstance(Scene& scene, const std::string& name, Mesh mesh, uint32_t material,
                           const glm::mat4& transform);
 
+// A point light at `position`, `intensity` in candela, no range limit.
+Light& addPointLight(Scene& scene, const std::string& name, glm::vec3 position, glm::vec3 color, float intensity);
+
+// A white directional light travelling along `direction` (normalised here),
+// `intensity` in lux. The reference is valid until the next light is added.
+Light& addDirectionalLight(Scene& scene, const std::string& name, glm::vec3 direction, float intensity);
+
 glm::mat4 translation(glm::vec3 offset);
 
 }  // namespace spec::scene

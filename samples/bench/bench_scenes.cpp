@@ -78,12 +78,7 @@ scene::Scene makeScalingScene(uint64_t vertices, CloudLayout layout) {
                                                              : behindCameraPosition(random);
     scene::addInstance(scene, "object " + std::to_string(i), object, paint, scene::translation(at));
   }
-  scene::Light sun;
-  sun.name = "sun";
-  sun.type = scene::LightType::Directional;
-  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.4f));
-  sun.intensity = 2.0f;
-  scene.lights.push_back(sun);
+  scene::addDirectionalLight(scene, "sun", {0.3f, -1.0f, -0.4f}, 2.0f);
   scene::Camera camera;
   camera.name = "bench";
   camera.eye = kEye;

@@ -176,16 +176,6 @@ void addMovers(scene::Scene& scene, DemoRig& rig) {
   }
 }
 
-scene::Light pointLight(const std::string& name, glm::vec3 position, glm::vec3 color, float intensity) {
-  scene::Light light;
-  light.name = name;
-  light.type = scene::LightType::Point;
-  light.position = position;
-  light.color = color;
-  light.intensity = intensity;
-  return light;
-}
-
 glm::vec3 movingLightPosition(uint32_t frame) {
   const float a = phase(frame, kLightPeriod);
   return {1.1f * std::cos(a), 2.35f, 1.1f * std::sin(a)};
@@ -246,8 +236,8 @@ DemoScene makeDemoScene() {
   addReflectors(s, demo.rig);
   addMovers(s, demo.rig);
   demo.rig.movingLight = uint32_t(s.lights.size());
-  s.lights.push_back(pointLight("moving lamp", movingLightPosition(0), {1.0f, 0.93f, 0.8f}, 7.0f));
-  s.lights.push_back(pointLight("corner lamp", {-2.2f, 2.2f, 2.0f}, {0.7f, 0.8f, 1.0f}, 5.0f));
+  scene::addPointLight(s, "moving lamp", movingLightPosition(0), {1.0f, 0.93f, 0.8f}, 7.0f);
+  scene::addPointLight(s, "corner lamp", {-2.2f, 2.2f, 2.0f}, {0.7f, 0.8f, 1.0f}, 5.0f);
   s.cameras.push_back(demoCamera(0));
   poseDemoScene(demo, 0);
   return demo;

@@ -65,19 +65,8 @@ scene::Scene movingScene(uint32_t frame) {
 
   // Two directional lights, each shadowed by one layer of the host's shadow
   // map (host_shadows.h).
-  scene::Light sun;
-  sun.name = "sun";
-  sun.type = scene::LightType::Directional;
-  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.25f));
-  sun.intensity = 2.5f;
-  s.lights.push_back(sun);
-  scene::Light sky;
-  sky.name = "sky";
-  sky.type = scene::LightType::Directional;
-  sky.direction = glm::normalize(glm::vec3(-0.6f, -0.7f, 0.4f));
-  sky.color = {0.6f, 0.7f, 1.0f};
-  sky.intensity = 1.0f;
-  s.lights.push_back(sky);
+  scene::addDirectionalLight(s, "sun", {0.3f, -1.0f, -0.25f}, 2.5f);
+  scene::addDirectionalLight(s, "sky", {-0.6f, -0.7f, 0.4f}, 1.0f).color = {0.6f, 0.7f, 1.0f};
 
   scene::Camera camera;
   camera.name = "host";

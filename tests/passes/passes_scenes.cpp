@@ -36,12 +36,7 @@ Scene baseScene() {
   lamp.position = {2.0f, 4.5f, 2.0f};
   lamp.intensity = 20.0f;
   s.lights.push_back(lamp);
-  scene::Light sun;
-  sun.name = "sun";
-  sun.type = scene::LightType::Directional;
-  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.2f));
-  sun.intensity = 1.0f;
-  s.lights.push_back(sun);
+  scene::addDirectionalLight(s, "sun", {0.3f, -1.0f, -0.2f}, 1.0f);
   return s;
 }
 
