@@ -17,7 +17,8 @@ specular_add_shaders(specular_shaders
   reflection_fullscreen.vert
   reflector_surface.vert
   envmap_reflection.frag
-  host/host_cube_build.comp
+  host/host_cube_raster.vert
+  host/host_cube_raster.frag
   host/host_transform.comp
   host/host_results_to_world.comp
   host/host_compact.comp

@@ -142,9 +142,7 @@ void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
   cube->faceSize = faceSize;
   cube->origin = origin;
   shape.model = cubeMapReflector(cube, side);
-  recordCubeBuild(c, d.uploadCommandBuffer, *d.mesh, origin, faceSize,
-                  binTriangles(d.cpuPositions, d.cpuIndices, d.mesh->desc.indexCount, origin),
-                  shape.cube);
+  recordCubeBuild(c, d.uploadCommandBuffer, *d.mesh, origin, faceSize, shape.boundsRadius, shape.cube);
 }
 
 // Queues `release` until every slot has been recorded again.

@@ -7,7 +7,8 @@
 #include "engine/gpu/scope_exit.h"
 #include "engine/gpu/shader_module.h"
 #include "host_compact_comp.spv.h"
-#include "host_cube_build_comp.spv.h"
+#include "host_cube_raster_frag.spv.h"
+#include "host_cube_raster_vert.spv.h"
 #include "host_composite_frag.spv.h"
 #include "host_mask_depth_frag.spv.h"
 #include "host_mask_id_frag.spv.h"
@@ -120,17 +121,23 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
                                            "main", cache, cb);
   }
   {
-    // The mesh cube-map build: the mesh set, then its HostInstance and the cube.
-    const gpu::DescriptorBinding bindings[] = {
-        {0, kStorage, kCompute}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
-        {2, kStorage, kCompute}};
+    // The mesh cube-map build, rasterised face by face (host_cube_raster.*):
+    // the mesh set, then its HostInstance.
+    const gpu::DescriptorBinding bindings[] = {{0, kStorage, kVertex}};
     p.cubeBuildSet = gpu::createDescriptorSetLayout(device, bindings, cb);
     const VkDescriptorSetLayout sets[] = {p.meshSet, p.cubeBuildSet};
-    const VkPushConstantRange push{kCompute, 0, 5 * sizeof(uint32_t)};
+    const VkPushConstantRange push{kGraphics, 0, kCubeBuildPushBytes};
     p.cubeBuildLayout = gpu::createPipelineLayout(device, sets, {&push, 1}, cb);
-    Module build(device, spv_host_cube_build_comp, cb);
-    p.cubeBuild = gpu::createComputePipeline(device, p.cubeBuildLayout, build.module, nullptr,
-                                             "main", cache, cb);
+    Module vertex(device, spv_host_cube_raster_vert, cb);
+    Module fragment(device, spv_host_cube_raster_frag, cb);
+    gpu::GraphicsPipelineDesc desc;
+    desc.vertexShader = vertex.module;
+    desc.fragmentShader = fragment.module;
+    desc.cullMode = VK_CULL_MODE_NONE;  // O sees the inside of a closed mesh
+    desc.colorFormats = {kCubeBuildColorFormat};
+    desc.depthFormat = kCubeBuildDepthFormat;
+    desc.cache = cache;
+    p.cubeBuild = gpu::createGraphicsPipeline(device, p.cubeBuildLayout, desc, cb);
   }
   const gpu::GraphicsPipelineDesc moduleTarget = moduleTargetState(cache, depthStencilFormat);
   Module reflector(device, spv_host_reflector_vert, cb);

@@ -11,6 +11,11 @@ namespace spec::reflection::api {
 
 inline constexpr VkFormat kReflectionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 inline constexpr VkFormat kBackDepthFormat = VK_FORMAT_D32_SFLOAT;
+// A mesh reflector's cube map of (r, grad r) and the depth its faces are drawn with.
+inline constexpr VkFormat kCubeBuildColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+inline constexpr VkFormat kCubeBuildDepthFormat = VK_FORMAT_D32_SFLOAT;
+// host_cube_raster.glsl's push constants: origin, face, near plane, face size.
+inline constexpr uint32_t kCubeBuildPushBytes = 6 * sizeof(uint32_t);
 
 // The reflected scene's fixed state, shaders left out (its own pass and the
 // edge pass's extra triangles draw with it): the module's reflection target,

@@ -1,6 +1,6 @@
 #pragma once
 // A mesh reflector's cube map of r(d) and grad r(d), built on the GPU from the
-// host's buffers (shaders/host/host_cube_build.comp) into a command buffer the
+// host's buffers (shaders/host/host_cube_raster.*) into a command buffer the
 // host submits, and the CPU check that the mesh is star-shaped around O at a
 // coarse set of directions (its CPU copy, no ray-tracing library). Internal
 // to reflection/api.
@@ -21,19 +21,14 @@ namespace spec::reflection::api {
 float checkStarShaped(const SpecularReflectorShapeDesc& desc, const SpecularMeshDesc& mesh,
                       const glm::vec3& origin);
 
-// For each of the 16 x 16 tiles of each cube face, the triangles whose cone of
-// directions from `origin` may meet the tile's (conservative): the tile
-// offsets (6 * 256 + 1), then the triangle numbers. `indices` relative to the
-// first vertex, as the CPU copy of SpecularReflectorShapeDesc.
-std::vector<uint32_t> binTriangles(const float* positions, const uint32_t* indices,
-                                   uint32_t indexCount, const glm::vec3& origin);
-
-// Creates the cube (RGBA32F, STORAGE + SAMPLED) and its sampler and records
-// its build into `cmd` (with the bins of binTriangles), leaving it in SHADER_READ_ONLY_OPTIMAL for the
-// solver's COMPUTE_SHADER sampled reads. What the build uses goes to
-// context.pendingReleases.
+// Creates the cube (RGBA32F, COLOR_ATTACHMENT + SAMPLED) and its sampler and
+// records its build into `cmd`: the mesh rasterised into each face from O
+// (shaders/host/host_cube_raster.*), leaving the cube in
+// SHADER_READ_ONLY_OPTIMAL for the solver's COMPUTE_SHADER sampled reads.
+// `meshRadius`: the largest distance from O to a vertex (checkStarShaped's).
+// What the build uses goes to context.pendingReleases.
 void recordCubeBuild(SpecularContext_T& context, VkCommandBuffer cmd, const SpecularMesh_T& mesh,
-                     const glm::vec3& origin, uint32_t faceSize, const std::vector<uint32_t>& bins,
+                     const glm::vec3& origin, uint32_t faceSize, float meshRadius,
                      GpuReflectorCubeMap& cube);
 
 }  // namespace spec::reflection::api

@@ -7,6 +7,7 @@ add_library(specular_solver_core
   reflector_model.cpp
   solver_options.cpp
   solver_pass.cpp
+  triangle_bvh.cpp  # CPU rays against a mesh (the star-shape check, the CPU cube builder): no Embree
 )
 target_link_libraries(specular_solver_core
   PUBLIC specular_scene specular_reflector_shape specular_shader_shared specular_gpu
@@ -18,7 +19,6 @@ add_library(specular_solver
   ground_truth.cpp
   reflector_mesh_cube_map.cpp
   scene_solve.cpp
-  triangle_bvh.cpp  # the mesh builder's CPU rays: no Embree outside the reference
 )
 target_link_libraries(specular_solver
   PUBLIC specular_solver_core specular_scene specular_reflector_shape specular_shader_shared specular_gpu
