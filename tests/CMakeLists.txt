@@ -31,6 +31,7 @@ function(specular_add_test name)
 endfunction()
 add_subdirectory(support)
 
+add_subdirectory(base)
 add_subdirectory(scene)
 add_subdirectory(image)
 add_subdirectory(gpu)

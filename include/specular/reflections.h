@@ -320,9 +320,13 @@ typedef struct SpecularContextDesc {
   PFN_vkGetDeviceProcAddr getDeviceProcAddr;     /* required (see "Function loading") */
   /* Optional: passed to every vkCreate* / vkDestroy* / vkAllocateMemory /
    * vkFreeMemory the module makes on `device`; must outlive the context.
-   * specularDestroyContext frees everything allocated through them. */
+   * specularDestroyContext frees everything allocated through them. They
+   * must be thread-safe: the first frame that needs a pipeline compiles it
+   * on a thread of its own, beside the frame's other new pipelines. */
   const VkAllocationCallbacks* allocationCallbacks;
-  VkPipelineCache pipelineCache; /* optional; used for every pipeline the module creates */
+  /* Optional; used for every pipeline the module creates, from several
+   * threads at once (so not one created EXTERNALLY_SYNCHRONIZED). */
+  VkPipelineCache pipelineCache;
 
   uint32_t framesInFlight; /* N frame slots, 1 to 8 */
   VkFormat colorFormat;    /* the colour target's format (needs COLOR_ATTACHMENT_BLEND) */
@@ -730,7 +734,10 @@ typedef struct SpecularFrameStats {
  * depth, the mask, the reflected scene lit by `lights` with `shadows`, and the
  * composite onto the colour target.
  * Submits and waits for nothing. `stats` is optional. Work a frame does not
- * need is skipped (SpecularSkipRule, each rule a switch of the context). */
+ * need is skipped (SpecularSkipRule, each rule a switch of the context). The
+ * first frame that needs a pipeline (a solver variant for a reflector kind,
+ * the edge pass's) compiles it, all such pipelines at once on threads of
+ * their own, and returns when they are made. */
 SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer commandBuffer,
                                    const SpecularFrameDesc* frame, SpecularFrameStats* stats);
 

@@ -1,7 +1,9 @@
 #include "reflection/api/edge_pass.h"
 
 #include <cstring>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/descriptors.h"
@@ -198,11 +200,27 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     gpu::DescriptorWriter(s.draw)
         .buffer(SPEC_EDGE_DRAW_VERTICES, kStorage, buffers.edgeVertices.buffer)
         .update(device);
-    computePipeline(c, c.edgePipelines.classify, spv_host_edges_classify_comp, nullptr);
-    workPipeline(c, x.params.kinds.y, x.params.kinds.z);
-    drawPipeline(c);
   }
   return sets;
+}
+
+void addMissingEdgePipelines(SpecularContext_T& c, const FramePlan& plan,
+                             std::vector<std::function<void()>>& tasks) {
+  if (c.edges.mode == SPECULAR_EDGES_VERTICES) return;
+  EdgePipelines& e = c.edgePipelines;
+  bool any = false;
+  std::set<std::pair<uint32_t, uint32_t>> kinds;
+  for (const PlannedReflector& x : plan.reflectors) {
+    if (!x.onScreen) continue;
+    any = true;
+    const uint32_t kind = x.params.kinds.y, side = x.params.kinds.z;
+    if (!e.compute[kind][side] && kinds.insert({kind, side}).second)
+      tasks.push_back([&c, kind, side] { workPipeline(c, kind, side); });
+  }
+  if (!any) return;
+  if (!e.classify)
+    tasks.push_back([&c] { computePipeline(c, c.edgePipelines.classify, spv_host_edges_classify_comp, nullptr); });
+  if (!e.draw) tasks.push_back([&c] { drawPipeline(c); });
 }
 
 void recordEdgeDrawReset(VkCommandBuffer cmd, const SpecularContext_T& c, const FramePlan& plan,

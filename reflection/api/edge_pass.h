@@ -4,6 +4,7 @@
 // (shaders/host/host_edges.glsl), and the draw of the extra triangles it
 // writes (host_reflected_edges.vert). Internal to reflection/api.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -33,8 +34,14 @@ struct EdgeSets {
   VkDescriptorSet draw = VK_NULL_HANDLE;
 };
 
-// After bindFrame: each reflector's sets, parameters and initial draws, and
-// the pipelines its kind needs. Empty when the edges are the paper's.
+// The pass's pipelines that `plan`'s reflectors need and that are not made
+// yet, appended to `tasks` as independent tasks that make them (planFrame runs
+// them at once with the solver's).
+void addMissingEdgePipelines(SpecularContext_T& context, const FramePlan& plan,
+                             std::vector<std::function<void()>>& tasks);
+
+// After bindFrame: each reflector's sets, parameters and initial draws.
+// Empty when the edges are the paper's.
 std::vector<EdgeSets> bindEdges(SpecularContext_T& context, const FramePlan& plan);
 
 // Copies the initial extra draws (before the barrier that precedes the pass).

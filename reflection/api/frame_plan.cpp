@@ -1,12 +1,16 @@
 #include "reflection/api/frame_plan.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <set>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/base/run_concurrently.h"
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/edge_pass.h"
@@ -21,6 +25,22 @@
 
 namespace spec::reflection::api {
 namespace {
+
+// Every pipeline the frame's reflectors need that is not made yet (solver
+// variants, the edge pass's), compiled at once: a driver that compiles on the
+// CPU takes a core per pipeline (lavapipe: the solver's and the edge pass's
+// four pipelines took about 0.3 s in turn at a one-frame render's start).
+void preparePipelines(SpecularContext_T& c, const FramePlan& plan) {
+  std::vector<std::function<void()>> tasks;
+  std::set<std::array<uint32_t, 3>> variants;
+  for (const PlannedReflector& x : plan.reflectors) {
+    if (!x.onScreen || hasSolverPipeline(c.solverPass, x.params)) continue;
+    if (variants.insert({x.params.kinds.x, x.params.kinds.y, x.params.kinds.z}).second)
+      tasks.push_back([&c, params = x.params] { prepareSolverPipeline(c.gpu.device, c.solverPass, params); });
+  }
+  addMissingEdgePipelines(c, plan, tasks);
+  runConcurrently(tasks);
+}
 
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -241,7 +261,6 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     const SolverView localView{glm::vec3(x.worldToLocal * glm::vec4(plan.eye, 1.0f)),
                                worldView.pixelsPerRadian};
     x.params = makeSolverParams(model, localView, c.solver, plan.worldVertices);
-    prepareSolverPipeline(c.gpu.device, c.solverPass, x.params);
     x.solves = solvedInstances(c, plan, x);
   }
 
@@ -266,6 +285,7 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
             std::to_string(s.layerCount));
     }
   }
+  preparePipelines(c, plan);
   return plan;
 }
 

@@ -73,6 +73,11 @@ SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll, VkPipeline
   return pass;
 }
 
+bool hasSolverPipeline(const SolverPass& pass, const gpu_shared::SolverParams& params) {
+  checkKinds(params);
+  return pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z] != VK_NULL_HANDLE;
+}
+
 void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::SolverParams& params) {
   checkKinds(params);
   VkPipeline& pipeline = pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z];

@@ -45,8 +45,12 @@ SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll = true, VkP
 void destroySolverPass(VkDevice device, SolverPass& pass);
 
 // Compiles the variant `params` selects when the pass lacks it. Throws
-// spec::Error for unknown kinds.
+// spec::Error for unknown kinds. Calls for different variants may run at once
+// (each writes its own slot).
 void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::SolverParams& params);
+
+// Whether the variant `params` selects is compiled. Throws spec::Error for unknown kinds.
+bool hasSolverPipeline(const SolverPass& pass, const gpu_shared::SolverParams& params);
 
 // The reflector's cube map on the GPU: RGBA32F, linear filtering, clamped. Its
 // sampler is created with the image's allocation callbacks.
