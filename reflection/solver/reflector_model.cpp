@@ -121,6 +121,7 @@ gpu_shared::SolverParams makeSolverParams(const ReflectorModel& reflector, const
                        options.maxIterations);
   p.counts = glm::uvec2(vertexCount, 0u);
   p.clipOffset = reflector.clip.w;
+  p.flags = SPEC_SOLVER_SHADOW_EXIT;
   return p;
 }
 

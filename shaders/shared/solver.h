@@ -72,6 +72,49 @@ SPEC_FN bool solvablePoint(vec3 x) {
   return isFinite3(x) && max(magnitude.x, max(magnitude.y, magnitude.z)) <= SPEC_SOLVER_MAX_COORDINATE;
 }
 
+// Cosine margin for float noise in the solver's facing (computed from unit
+// vectors to about 1e-6; the ellipsoid's implicit normal is less exact).
+#define SPEC_SOLVER_SHADOW_MARGIN 1.0e-3f
+
+// True when V (relative to O) has no visible reflection, decided without
+// iterating: the segment EV passes through the reflector's inscribed ball
+// about O (V in the eye's shadow of a convex mirror, seen from outside).
+// Why: at any P with outward normal n the tangent plane n . x = h (h >= the
+// ball's radius `inner`, the body being convex) has the whole body on its
+// inner side, and some point of EV lies at n . x <= |closest point to O|; so E
+// or V lies at least gap = inner - closest behind it, and its facing is at
+// most -gap / (its distance from O + `outer`, the body's largest radius). The
+// exit is taken only where that beats the solver's own visibility slack at
+// any P (solveAroundOrigin), so the status is the one iterating would give.
+// Not for cube maps (a star-shaped mesh may be non-convex and show points
+// behind it) nor for a concave mirror.
+SPEC_FN bool inEyeShadow(SolverParams p, vec3 vertex) {
+  if ((p.flags & SPEC_SOLVER_SHADOW_EXIT) == 0u || p.kinds.z != SPEC_MIRROR_OUTSIDE ||
+      p.kinds.y == SPEC_REFLECTOR_CUBE_MAP)
+    return false;
+  float inner = p.shape.w;  // the sphere about O the solver models
+  float outer = p.shape.w;
+  if (p.kinds.y == SPEC_REFLECTOR_ELLIPSOID) {
+    // The rows of M have lengths 1 / radii; O lies |c - O| from the centre.
+    float offset = length(vec3(p.shape));
+    float shortest = min(length(vec3(p.toUnit0)), min(length(vec3(p.toUnit1)), length(vec3(p.toUnit2))));
+    float longest = max(length(vec3(p.toUnit0)), max(length(vec3(p.toUnit1)), length(vec3(p.toUnit2))));
+    inner = 1.0f / longest - offset;
+    outer = 1.0f / shortest + offset;
+  }
+  if (!(inner > 0.0f)) return false;
+  vec3 eye = vec3(p.eye);
+  vec3 along = vertex - eye;
+  float t = clamp(-dot(eye, along) / max(dot(along, along), 1.0e-30f), 0.0f, 1.0f);
+  float gap = inner - length(eye + t * along);
+  if (!(gap > 0.0f)) return false;
+  float eyeReach = length(eye) + outer;
+  float farthest = max(eyeReach, length(vertex) + outer);
+  // The solver's slack at P: tolerance * |EP| / (pixels per radian * r(P)).
+  float slack = p.origin.w * eyeReach / (p.eye.w * inner);
+  return gap > (slack + SPEC_SOLVER_SHADOW_MARGIN) * farthest;
+}
+
 // solveVertex in the frame centred on O (p.origin.xyz is zero; vertex, eye and
 // shape centre are relative to O): the result's P is relative to O as well.
 // `warmStart`: a unit direction from O to start from instead of the arc (the
@@ -90,7 +133,7 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmSta
     return makeResult(projection, height, 0u, SPEC_SOLVER_CONVERGED);
   if (!onReflectingSide(p, vertexDistance, atVertex.radius))
     return makeResult(projection, height, 0u, SPEC_SOLVER_INSIDE);
-  if (!onReflectingSide(p, eyeDistance, eyeRadius))
+  if (!onReflectingSide(p, eyeDistance, eyeRadius) || inEyeShadow(p, vertex))
     return makeResult(projection, height, 0u, SPEC_SOLVER_NO_REFLECTION);
 
   SolveState state;

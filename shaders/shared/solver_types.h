@@ -47,12 +47,16 @@ struct SolverParams {
   uvec2 counts;     // x: vertex count; y: first vertex of this dispatch
   float clipOffset; // an open reflector (a bowl) is the part n . (P - O) <= clipOffset of
                     // its closed surface; a P beyond it is no reflection
-  uint flags;       // SPEC_SOLVER_WARM_* (0: a cold solve, as the CPU twin does)
+  uint flags;       // SPEC_SOLVER_WARM_* (0: a cold solve) and SPEC_SOLVER_SHADOW_EXIT
 };
 
 // SolverParams::flags: warm start (solver_warm_start.h).
 #define SPEC_SOLVER_WARM_KEEP 1u  // keep each answer's direction from O in SolverResult::reserved0/1
 #define SPEC_SOLVER_WARM_USE 2u   // start from the kept direction where still valid
+// SolverParams::flags: a vertex whose segment to the eye passes through a
+// convex closed-form reflector seen from outside ends no_reflection before
+// iterating (solver.h, inEyeShadow); makeSolverParams sets it.
+#define SPEC_SOLVER_SHADOW_EXIT 4u
 // Warm start only when the vertex (and, checked by the host, the eye) moved
 // less than this fraction of its distance from O since the kept answer.
 #define SPEC_SOLVER_WARM_MAX_MOTION 0.05f
