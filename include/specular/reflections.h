@@ -418,6 +418,13 @@ typedef enum SpecularSkipRule {
   /* Solver pipelines are compiled when a frame first needs their variant
    * (solver, reflector kind, mirror side), not all at context creation. */
   SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES = 1u << 2,
+  /* A vertex whose segment to the eye passes through a convex closed-form
+   * reflector (sphere, ellipsoid; not a mesh, which may be non-convex), in
+   * the eye's shadow behind it, ends no_reflection before the first solver
+   * iteration instead of after several: only where the solver's own
+   * visibility test would fail at every point of the mirror, so no status
+   * changes (with the rule its iterations read 0). */
+  SPECULAR_SKIP_NO_REFLECTION_EARLY = 1u << 3,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 

@@ -171,6 +171,7 @@ class Recorder {
       for (const auto& [first, end] : solvedRuns(x)) {
         gpu_shared::SolverParams params = x.params;
         params.counts = glm::uvec2(end, first);
+        if (c_.desc.disabledSkipRules & SPECULAR_SKIP_NO_REFLECTION_EARLY) params.flags &= ~SPEC_SOLVER_SHADOW_EXIT;
         recordSolve(cmd_, c_.solverPass, x.solverSet, params);
       }
     }
