@@ -1,6 +1,8 @@
 #include "samples/bench/bench_suite.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <sys/utsname.h>
@@ -312,14 +314,77 @@ struct RuleCase {
   std::string sceneName;
   std::function<void(ReflectionRenderOptions&)> turnOff;
   std::string pass;  // the pass the rule spares work ("pass module solve", ...)
+  // Applied to both variants first (another rule off that would leave this one nothing to do).
+  std::function<void(ReflectionRenderOptions&)> setUp = {};
+  bool iterationFigures = false;  // the solver's iterations on and off, and the frame over none's
 };
+
+// A result a skipping rule left unsolved: every 32-bit word is SPEC_SOLVER_NO_REFLECTION.
+bool skippedByRule(const gpu_shared::SolverResult& r) {
+  uint32_t words[sizeof(r) / 4];
+  std::memcpy(words, &r, sizeof(r));
+  return std::all_of(std::begin(words), std::end(words), [](uint32_t w) { return w == SPEC_SOLVER_NO_REFLECTION; });
+}
+
+uint32_t subgroupSize(const gpu::Context& ctx) {
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  properties.pNext = &subgroup;
+  vkGetPhysicalDeviceProperties2(ctx.physicalDevice, &properties);
+  return std::max(subgroup.subgroupSize, 1u);
+}
+
+// Iterations (mean, p95) of the vertices that end no_reflection, and the mean
+// of those that converge, read from one untimed frame with the results kept;
+// and the lanes' efficiency: the iterations done over those a subgroup runs
+// (each group of `lanes` consecutive vertices as long as its slowest), the
+// most that ordering or grouping the lanes could gain on the iteration loop.
+void addIterationFigures(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
+                         const scene::Camera& camera, const std::string& sceneName, const GpuVariant& v,
+                         Results& results) {
+  ReflectionRenderOptions options = v.options;
+  options.keepSolverResults = true;
+  const reflection::ReflectionFrame frame = reflection::renderWithReflections(ctx, pool, scene, camera, options);
+  const uint32_t lanes = subgroupSize(ctx);
+  std::vector<double> none, converged;
+  double done = 0.0, run = 0.0;
+  for (const reflection::ReflectorSolve& solve : frame.solves) {
+    for (size_t first = 0; first < solve.results.size(); first += lanes) {
+      const size_t end = std::min(solve.results.size(), first + lanes);
+      uint32_t slowest = 0;
+      for (size_t i = first; i < end; ++i) {
+        const gpu_shared::SolverResult& r = solve.results[i];
+        if (skippedByRule(r)) continue;
+        if (r.status == SPEC_SOLVER_NO_REFLECTION) none.push_back(r.iterations);
+        if (r.status == SPEC_SOLVER_CONVERGED) converged.push_back(r.iterations);
+        done += r.iterations;
+        slowest = std::max(slowest, r.iterations);
+      }
+      run += double(slowest) * double(lanes);
+    }
+  }
+  results.add({"rules", v.name, sceneName, double(lanes), "subgroup_size", "lane_efficiency",
+               run > 0.0 ? done / run : 1.0, "share of lane iterations"});
+  results.add({"rules", v.name, sceneName, 0, "", "no_reflection_mean_iterations", mean(none), "iterations"});
+  results.add({"rules", v.name, sceneName, 0, "", "no_reflection_p95_iterations", percentile(none, 0.95),
+               "iterations"});
+  results.add({"rules", v.name, sceneName, 0, "", "converged_mean_iterations", mean(converged), "iterations"});
+}
 
 void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOptions& o, Results& results) {
   const uint64_t vertices = o.quick ? 10000 : 100000;
   const scene::Scene shadow = makeScalingScene(vertices, CloudLayout::ShadowCone);
   const scene::Scene behind = makeScalingScene(vertices, CloudLayout::BehindCamera);
   const std::string suffix = " " + std::to_string(vertices);
-  const std::vector<RuleCase> rules = {
+  // The vertex rules on shadow-cone scenes with the instance rule off (it
+  // would take the hidden objects out whole), at 100k and 1M vertices.
+  const uint64_t largeVertices = o.quick ? 0 : 1000000;
+  const scene::Scene largeShadow = o.quick ? scene::Scene{} : makeScalingScene(largeVertices, CloudLayout::ShadowCone);
+  auto instancesSolved = [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_HIDDEN_INSTANCES; };
+  auto noReflectionLate = [](ReflectionRenderOptions& r) {
+    r.disabledSkipRules |= SPECULAR_SKIP_NO_REFLECTION_EARLY;
+  };
+  std::vector<RuleCase> rules = {
       {"reflector own vertices", o.scene, o.sceneName,
        [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_REFLECTOR_OWN_VERTICES; },
        "pass module solve"},
@@ -328,19 +393,44 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
        "pass module solve"},
       {"forward frustum culling", &behind, "behind camera" + suffix,
        [](ReflectionRenderOptions& r) { r.renderer.cullOutsideView = false; }, "pass forward"},
+      {"no reflection early", &shadow, "shadow cone" + suffix + ", instances solved", noReflectionLate,
+       "pass module solve", instancesSolved, true},
   };
+  // At 1M solved vertices the edge pass's buffers exceed lavapipe's 128 MiB
+  // storage-buffer range: the paper's edges there.
+  auto instancesSolvedPaperEdges = [](ReflectionRenderOptions& r) {
+    r.disabledSkipRules |= SPECULAR_SKIP_HIDDEN_INSTANCES;
+    r.edges = SPECULAR_EDGES_VERTICES;
+  };
+  if (largeVertices > 0)
+    rules.push_back({"no reflection early", &largeShadow,
+                     "shadow cone " + std::to_string(largeVertices) + ", instances solved, paper's edges",
+                     noReflectionLate, "pass module solve", instancesSolvedPaperEdges, true});
   for (const RuleCase& rule : rules) {
-    if (o.progress) o.progress("rule: " + rule.name);
-    std::vector<GpuVariant> variants(2);
+    if (o.progress) o.progress("rule: " + rule.name + " (" + rule.sceneName + ")");
+    std::vector<GpuVariant> variants(rule.iterationFigures ? 3 : 2);
     variants[0].name = rule.name + " on";
     variants[0].options = methodOptions(o, ReflectionMethod::Exact);
+    if (rule.setUp) rule.setUp(variants[0].options);
     variants[1].name = rule.name + " off";
     variants[1].options = variants[0].options;
     rule.turnOff(variants[1].options);
-    measureVariants(ctx, pool, *rule.scene, rule.scene->cameras.empty() ? o.camera : rule.scene->cameras[0],
-                    o.repeats, variants);
+    if (rule.iterationFigures) {
+      variants[2].name = rule.name + " none";
+      variants[2].options = methodOptions(o, ReflectionMethod::None);
+    }
+    const scene::Camera& camera = rule.scene->cameras.empty() ? o.camera : rule.scene->cameras[0];
+    measureVariants(ctx, pool, *rule.scene, camera, o.repeats, variants);
     const double on = medianOf(variants[0], "wall"), off = medianOf(variants[1], "wall");
     for (const GpuVariant& v : variants) addVariantFigures(results, "rules", rule.sceneName, v);
+    if (rule.iterationFigures) {
+      const double none = medianOf(variants[2], "wall");
+      for (int i = 0; i < 2; ++i) {
+        addIterationFigures(ctx, pool, *rule.scene, camera, rule.sceneName, variants[i], results);
+        results.add({"rules", variants[i].name, rule.sceneName, 0, "", "frame_wall_over_none",
+                     none > 0.0 ? medianOf(variants[i], "wall") / none : 0.0, "ratio"});
+      }
+    }
     results.add({"rules", rule.name, rule.sceneName, 0, "", "saving", off > 0.0 ? 1.0 - on / off : 0.0,
                  "share of the frame"});
     const double passOn = medianOf(variants[0], rule.pass), passOff = medianOf(variants[1], rule.pass);
@@ -374,6 +464,10 @@ void runBenchmark(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
   auto progress = [&](const std::string& line) {
     if (o.progress) o.progress(line);
   };
+  if (o.rulesOnly) {
+    rulesSection(ctx, pool, o, results);
+    return;
+  }
   progress("frame: every method on " + o.sceneName);
   const Reference reference = frameSection(ctx, pool, o, results);
   progress("startup");

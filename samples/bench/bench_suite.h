@@ -30,6 +30,7 @@ struct BenchOptions {
   uint32_t height = 512;
   bool quick = false;  // fewer points, smaller clouds and scenes (a smoke run)
   int repeats = 5;
+  bool rulesOnly = false;  // the rules section alone (to time a skipping rule)
   // Progress lines (one per section) go here.
   std::function<void(const std::string&)> progress;
 };

@@ -40,6 +40,7 @@ const char* kBenchHelp =
     "  --size WxH             image size (default 512x512, at most 2048 a side)\n"
     "  --quick                fewer points, smaller clouds and scenes (a smoke run)\n"
     "  --repeats N            runs per figure, 1..99 (default 5, with --quick 3)\n"
+    "  --rules-only           the skipping rules on and off alone\n"
     "  --out DIR              the folder for the results (created if missing; required)\n"
     "  --device N             Vulkan device index (default: $SPECULAR_DEVICE, else the first suitable)\n";
 
@@ -143,7 +144,7 @@ void printTable(const bench::Results& r) {
 int runBench(const std::vector<std::string>& argv) {
   std::vector<std::string> valueOptions = sceneOptionNames();
   for (const char* name : {"--size", "--repeats", "--out", "--device"}) valueOptions.push_back(name);
-  const Arguments args(argv, valueOptions, {"--quick", "--help"});
+  const Arguments args(argv, valueOptions, {"--quick", "--rules-only", "--help"});
   if (args.has("--help")) {
     std::printf(kBenchHelp, sceneOptionsHelp().c_str());
     return 0;
@@ -171,6 +172,7 @@ int runBench(const std::vector<std::string>& argv) {
     options.height = size.y;
     options.quick = quick;
     options.repeats = repeats;
+    options.rulesOnly = args.has("--rules-only");
     const auto started = std::chrono::steady_clock::now();
     options.progress = [started](const std::string& line) {
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
