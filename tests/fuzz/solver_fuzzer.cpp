@@ -4,7 +4,8 @@
 // host goes through (analyticReflector, makeSolverParams); whatever they accept
 // is solved for every vertex. Each result must carry a valid status; a result
 // that places a reflection (converged, max_iterations, unstable) must be finite;
-// invalid_input is for a non-finite or out-of-range vertex, and only for one.
+// invalid_input is for a non-finite or out-of-range vertex, and only for one;
+// the shadow exit changes nothing but the iterations of no_reflection vertices.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -160,5 +161,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                glm::max(largestCoordinate(glm::vec3(params.origin)), largestCoordinate(glm::vec3(params.shape))));
   for (size_t i = 0; i < vertexCount; ++i)
     checkResult(glm::vec3(positions[i]), results[i], solvableParams, paramsMagnitude);
+  // The shadow exit (on by default) only takes vertices that iterating would
+  // also find without a reflection: solved without it, every other result is
+  // the same to the bit.
+  spec::gpu_shared::SolverParams iterating = params;
+  iterating.flags &= ~SPEC_SOLVER_SHADOW_EXIT;
+  const auto iterated = reflection::solveOnCpu(iterating, positions, reflector.cubeMap.get());
+  for (size_t i = 0; i < vertexCount; ++i) {
+    const auto& r = results[i];
+    const bool exited = r.status == SPEC_SOLVER_NO_REFLECTION && r.iterations == 0 &&
+                        (iterated[i].status == SPEC_SOLVER_NO_REFLECTION || iterated[i].status == SPEC_SOLVER_INVALID_INPUT);
+    require(exited || std::memcmp(&r, &iterated[i], sizeof(r)) == 0,
+            "the shadow exit changed a result that iterating gives", glm::vec3(positions[i]), iterated[i]);
+  }
   return 0;
 }
