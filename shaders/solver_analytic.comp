@@ -18,5 +18,17 @@ layout(std430, set = 0, binding = 0) readonly buffer Vertices { vec4 vertices[];
 layout(std430, set = 0, binding = 1) buffer Results { SolverResult results[]; };
 layout(push_constant) uniform Push { SolverParams params; };
 
-#define kDefaultReflectorKind SPEC_REFLECTOR_SPHERE
-#include "solver_dispatch.glsl"
+// The kinds as specialization constants, one pipeline each: llvmpipe runs both
+// sides of a branch under a lane mask, so a branch on a push constant would
+// cost every vertex both solvers and every reflector evaluation.
+layout(constant_id = 0) const uint kSolverKind = SPEC_SOLVER_ROBUST;
+layout(constant_id = 1) const uint kReflectorKind = SPEC_REFLECTOR_SPHERE;
+layout(constant_id = 2) const uint kMirrorSide = SPEC_MIRROR_OUTSIDE;
+
+void main() {
+  uint i = params.counts.y + gl_GlobalInvocationID.x;
+  if (i >= params.counts.x) return;
+  SolverParams p = params;
+  p.kinds.xyz = uvec3(kSolverKind, kReflectorKind, kMirrorSide);
+  results[i] = solveVertexWarm(p, results[i], vertices[i]);  // flags 0: solveVertex
+}

@@ -42,7 +42,7 @@ void keepWarmStart(SolverParams p, inout SolverResult result) {
 // flags 0, exactly solveVertex: one code path, since llvmpipe would run both
 // sides of a branch on a push constant).
 SolverResult solveVertexWarm(SolverParams p, SolverResult previous, vec4 vertex) {
-  SolverResult result = solveVertexFrom(p, vertex.xyz, warmStartDirection(p, previous, vertex), false);
+  SolverResult result = solveVertexFrom(p, vertex.xyz, warmStartDirection(p, previous, vertex));
   keepWarmStart(p, result);
   return result;
 }

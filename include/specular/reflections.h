@@ -425,11 +425,6 @@ typedef enum SpecularSkipRule {
    * visibility test would fail at every point of the mirror, so no status
    * changes (with the rule its iterations read 0). */
   SPECULAR_SKIP_NO_REFLECTION_EARLY = 1u << 3,
-  /* Each solver workgroup answers its vertices that need no iteration first
-   * (the early no-reflection rule's, those inside the mirror, ...) and packs
-   * the rest into its first invocations, so that lanes leaving at once do not
-   * run beside iterating ones. The same results to the bit. */
-  SPECULAR_SKIP_LANE_GROUPING = 1u << 4,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 

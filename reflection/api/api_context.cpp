@@ -227,7 +227,7 @@ SpecularResult specularCreateContext(const SpecularContextDesc* desc, SpecularCo
     createStandIns(*c);
     c->solverPass = spec::reflection::createSolverPass(
         c->gpu, (c->desc.disabledSkipRules & SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES) != 0,
-        c->desc.pipelineCache, (c->desc.disabledSkipRules & SPECULAR_SKIP_LANE_GROUPING) == 0);
+        c->desc.pipelineCache);
     c->pipelines = createPipelines(c->gpu.device, c->desc.pipelineCache, c->desc.colorFormat,
                                    c->depthStencilFormat, c->desc.maskSource,
                                    c->desc.allocationCallbacks);

@@ -21,14 +21,12 @@ namespace {
 constexpr uint32_t kLocalSize = 64;  // local_size_x of both solver shaders
 
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule module, uint32_t solver,
-                        uint32_t reflector, uint32_t side, bool groupLanes, VkPipelineCache cache,
+                        uint32_t reflector, uint32_t side, VkPipelineCache cache,
                         const VkAllocationCallbacks* callbacks) {
-  const uint32_t constants[4] = {solver, reflector, side, groupLanes ? VK_TRUE : VK_FALSE};  // a bool is a VkBool32
-  const VkSpecializationMapEntry entries[4] = {{0, 0, sizeof(uint32_t)},
-                                               {1, sizeof(uint32_t), sizeof(uint32_t)},
-                                               {2, 2 * sizeof(uint32_t), sizeof(uint32_t)},
-                                               {3, 3 * sizeof(uint32_t), sizeof(uint32_t)}};
-  const VkSpecializationInfo specialization{4, entries, sizeof(constants), constants};
+  const uint32_t kinds[3] = {solver, reflector, side};
+  const VkSpecializationMapEntry entries[3] = {
+      {0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}, {2, 2 * sizeof(uint32_t), sizeof(uint32_t)}};
+  const VkSpecializationInfo specialization{3, entries, sizeof(kinds), kinds};
   return gpu::createComputePipeline(device, layout, module, &specialization, "main", cache,
                                     callbacks);
 }
@@ -40,10 +38,9 @@ void checkKinds(const gpu_shared::SolverParams& params) {
 
 }  // namespace
 
-SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll, VkPipelineCache cache, bool groupLanes) {
+SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll, VkPipelineCache cache) {
   const VkDevice device = ctx.device;
   SolverPass pass;
-  pass.groupLanes = groupLanes;
   const VkAllocationCallbacks* cb = pass.callbacks = ctx.allocationCallbacks;
   pass.cache = cache;
   const std::array<gpu::DescriptorBinding, 3> bindings = {{
@@ -64,11 +61,11 @@ SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll, VkPipeline
     for (uint32_t side = 0; side < 2; ++side) {
       for (uint32_t reflector : {SPEC_REFLECTOR_SPHERE, SPEC_REFLECTOR_ELLIPSOID}) {
         pass.pipelines[solver][reflector][side] =
-            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, groupLanes, cache, cb);
+            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, cache, cb);
       }
       pass.pipelines[solver][SPEC_REFLECTOR_CUBE_MAP][side] =
           makePipeline(device, pass.cubeMapLayout, cubeMap, solver, SPEC_REFLECTOR_CUBE_MAP, side,
-                       groupLanes, cache, cb);
+                       cache, cb);
     }
   }
   vkDestroyShaderModule(device, analytic, cb);  // the pipelines keep what they need
@@ -85,7 +82,7 @@ void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::
                                      : gpu::createShaderModule(device, spv_solver_analytic_comp, pass.callbacks);
   try {
     pipeline = makePipeline(device, cube ? pass.cubeMapLayout : pass.analyticLayout, module, params.kinds.x,
-                            params.kinds.y, params.kinds.z, pass.groupLanes, pass.cache, pass.callbacks);
+                            params.kinds.y, params.kinds.z, pass.cache, pass.callbacks);
   } catch (...) {
     vkDestroyShaderModule(device, module, pass.callbacks);
     throw;

@@ -34,10 +34,6 @@ struct SolverPass {
   // [solver SPEC_SOLVER_*][reflector SPEC_REFLECTOR_*][side SPEC_MIRROR_*]
   VkPipeline pipelines[2][3][2] = {};
   uint32_t maxGroupsPerDispatch = 0;
-  // Every pipeline's lane grouping (solver_dispatch.glsl's kGroupLanes): each
-  // workgroup answers its vertices that need no iteration first and packs
-  // the others into its first invocations.
-  bool groupLanes = false;
   const VkAllocationCallbacks* callbacks = nullptr;  // the context's, for every object above
   VkPipelineCache cache = VK_NULL_HANDLE;            // the host's, for pipelines compiled later
 };
@@ -45,8 +41,7 @@ struct SolverPass {
 // `compileAll`: every variant now (about 5-11 ms each on lavapipe); false:
 // none until prepareSolverPipeline asks for one (a frame uses one or two of
 // the twelve). Its pipelines are created through `cache` (a host's, or none).
-SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll = true, VkPipelineCache cache = VK_NULL_HANDLE,
-                            bool groupLanes = false);
+SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll = true, VkPipelineCache cache = VK_NULL_HANDLE);
 void destroySolverPass(VkDevice device, SolverPass& pass);
 
 // Compiles the variant `params` selects when the pass lacks it. Throws

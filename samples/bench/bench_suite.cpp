@@ -393,24 +393,19 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
        "pass module solve"},
       {"forward frustum culling", &behind, "behind camera" + suffix,
        [](ReflectionRenderOptions& r) { r.renderer.cullOutsideView = false; }, "pass forward"},
+      {"no reflection early", &shadow, "shadow cone" + suffix + ", instances solved", noReflectionLate,
+       "pass module solve", instancesSolved, true},
   };
-  auto lanesUngrouped = [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_LANE_GROUPING; };
   // At 1M solved vertices the edge pass's buffers exceed lavapipe's 128 MiB
   // storage-buffer range: the paper's edges there.
   auto instancesSolvedPaperEdges = [](ReflectionRenderOptions& r) {
     r.disabledSkipRules |= SPECULAR_SKIP_HIDDEN_INSTANCES;
     r.edges = SPECULAR_EDGES_VERTICES;
   };
-  for (const auto& [name, turnOff] : {std::pair<std::string, std::function<void(ReflectionRenderOptions&)>>{
-                                          "no reflection early", noReflectionLate},
-                                      {"lane grouping", lanesUngrouped}}) {
-    rules.push_back({name, &shadow, "shadow cone" + suffix + ", instances solved", turnOff, "pass module solve",
-                     instancesSolved, true});
-    if (largeVertices > 0)
-      rules.push_back({name, &largeShadow,
-                       "shadow cone " + std::to_string(largeVertices) + ", instances solved, paper's edges", turnOff,
-                       "pass module solve", instancesSolvedPaperEdges, true});
-  }
+  if (largeVertices > 0)
+    rules.push_back({"no reflection early", &largeShadow,
+                     "shadow cone " + std::to_string(largeVertices) + ", instances solved, paper's edges",
+                     noReflectionLate, "pass module solve", instancesSolvedPaperEdges, true});
   for (const RuleCase& rule : rules) {
     if (o.progress) o.progress("rule: " + rule.name + " (" + rule.sceneName + ")");
     std::vector<GpuVariant> variants(rule.iterationFigures ? 3 : 2);

@@ -1,6 +1,6 @@
 // The reflection solver's benchmark: the CPU twin per vertex (one core) and
 // the GPU dispatch (timestamps around the dispatch, and wall time of submit +
-// wait) at 100k and 1M vertices, with and without lane grouping (BM_GpuSolveLanes), for both solvers, on the analytic sphere and
+// wait) at 100k and 1M vertices, for both solvers, on the analytic sphere and
 // on cube maps of 128^2 and 512^2 faces. Each row also reports the mean
 // iteration count and the error against the exact reflection.
 //   VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json build/bin/specular_bench
@@ -75,10 +75,9 @@ void reportAccuracy(benchmark::State& state, const Workload& w, std::span<const 
   state.counters["over_1px_pct"] = 100.0 * a.shareOverOnePx;
 }
 
-void setLabel(benchmark::State& state, bool grouped = false) {
+void setLabel(benchmark::State& state) {
   static const char* reflectors[] = {"analytic sphere", "cube map 128^2", "cube map 512^2"};
-  state.SetLabel(std::string(state.range(0) == 0 ? "robust, " : "rh06, ") + reflectors[state.range(1)] +
-                 (grouped ? ", lanes grouped" : ""));
+  state.SetLabel(std::string(state.range(0) == 0 ? "robust, " : "rh06, ") + reflectors[state.range(1)]);
 }
 
 double threadCpuSeconds() {
@@ -109,10 +108,8 @@ struct Gpu {
   gpu::Context ctx = gpu::createContext({});
   VkCommandPool pool = gpu::createCommandPool(ctx.device, ctx.queueFamily);
   reflection::SolverPass pass = reflection::createSolverPass(ctx);
-  reflection::SolverPass groupedPass = reflection::createSolverPass(ctx, true, VK_NULL_HANDLE, true);
   ~Gpu() {
     reflection::destroySolverPass(ctx.device, pass);
-    reflection::destroySolverPass(ctx.device, groupedPass);
     vkDestroyCommandPool(ctx.device, pool, nullptr);
     gpu::destroyContext(ctx);
   }
@@ -137,9 +134,8 @@ void BM_GpuSolve(benchmark::State& state) {
   reflection::GpuReflectorCubeMap cube;
   if (m.cubeMap) cube = reflection::uploadReflectorCubeMap(g.ctx, g.pool, *m.cubeMap);
   VkDescriptorPool descriptors = reflection::createSolverDescriptorPool(g.ctx.device, 1);
-  const reflection::SolverPass& solverPass = state.range(3) ? g.groupedPass : g.pass;
   const reflection::SolverBindings bindings = reflection::bindSolverBuffers(
-      g.ctx.device, solverPass, descriptors, vertices.buffer, results.buffer, m.cubeMap ? &cube : nullptr);
+      g.ctx.device, g.pass, descriptors, vertices.buffer, results.buffer, m.cubeMap ? &cube : nullptr);
   gpu::TimestampQueries queries = gpu::createTimestampQueries(g.ctx, 1);
 
   double wallSeconds = 0.0, gpuSeconds = 0.0;
@@ -148,7 +144,7 @@ void BM_GpuSolve(benchmark::State& state) {
     gpu::submitAndWait(g.ctx, g.pool, [&](VkCommandBuffer cmd) {
       gpu::resetTimestamps(cmd, queries);
       const uint32_t pass = gpu::beginPass(cmd, queries, "solve");
-      reflection::recordSolve(cmd, solverPass, bindings, params);
+      reflection::recordSolve(cmd, g.pass, bindings, params);
       gpu::endPass(cmd, queries, pass);
     });
     wallSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -162,7 +158,7 @@ void BM_GpuSolve(benchmark::State& state) {
   std::vector<gpu_shared::SolverResult> host(w.vertices.size());
   gpu::readBuffer(g.ctx, g.pool, results, host.data(), resultBytes);
   reportAccuracy(state, w, host);
-  setLabel(state, state.range(3) != 0);
+  setLabel(state);
 
   gpu::destroyTimestampQueries(g.ctx.device, queries);
   vkDestroyDescriptorPool(g.ctx.device, descriptors, nullptr);
@@ -177,17 +173,8 @@ BENCHMARK(BM_CpuSolve)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true);
-// range(3): 1 with the workgroups' lanes grouped (SolverPass::groupLanes).
 BENCHMARK(BM_GpuSolve)
-    ->ArgsProduct({{0, 1}, {kAnalytic, kCube128, kCube512}, {100000, 1000000}, {0}})
-    ->UseManualTime()
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(3)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(BM_GpuSolve)
-    ->ArgsProduct({{0}, {kAnalytic, kCube128}, {100000, 1000000}, {0, 1}})
-    ->Name("BM_GpuSolveLanes")
+    ->ArgsProduct({{0, 1}, {kAnalytic, kCube128, kCube512}, {100000, 1000000}})
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3)

@@ -118,9 +118,8 @@ SPEC_FN bool inEyeShadow(SolverParams p, vec3 vertex) {
 // solveVertex in the frame centred on O (p.origin.xyz is zero; vertex, eye and
 // shape centre are relative to O): the result's P is relative to O as well.
 // `warmStart`: a unit direction from O to start from instead of the arc (the
-// robust solver only), or zero. `decideOnly`: return the answers that need no
-// iteration, and SPEC_SOLVER_PENDING for the others instead of iterating.
-SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmStart, bool decideOnly SPEC_REFLECTOR_PARAM) {
+// robust solver only), or zero.
+SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   float eyeDistance = length(vec3(p.eye) - origin);
   float vertexDistance = length(vertex - origin);
@@ -136,7 +135,6 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmSta
     return makeResult(projection, height, 0u, SPEC_SOLVER_INSIDE);
   if (!onReflectingSide(p, eyeDistance, eyeRadius) || inEyeShadow(p, vertex))
     return makeResult(projection, height, 0u, SPEC_SOLVER_NO_REFLECTION);
-  if (decideOnly) return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_PENDING);
 
   SolveState state;
   if (p.kinds.x == SPEC_SOLVER_RH06) {
@@ -216,7 +214,7 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmSta
 // of a unit sphere's radius; relative to O it is 1e-7 of it). A non-finite or
 // huge vertex, eye or O is invalid input, as is a solve whose path length
 // leaves float's range.
-SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart, bool decideOnly SPEC_REFLECTOR_PARAM) {
+SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   if (!solvablePoint(vertex) || !solvablePoint(vec3(p.eye)) || !solvablePoint(origin) ||
       !solvablePoint(vec3(p.shape)))
@@ -225,14 +223,14 @@ SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart
   local.eye = vec4(vec3(p.eye) - origin, p.eye.w);
   local.origin = vec4(vec3(0.0f), p.origin.w);
   local.shape = vec4(vec3(p.shape) - origin, p.shape.w);
-  SolverResult result = solveAroundOrigin(local, vertex - origin, warmStart, decideOnly SPEC_REFLECTOR_ARG);
-  if (result.status != SPEC_SOLVER_INVALID_INPUT && result.status != SPEC_SOLVER_PENDING)
+  SolverResult result = solveAroundOrigin(local, vertex - origin, warmStart SPEC_REFLECTOR_ARG);
+  if (result.status != SPEC_SOLVER_INVALID_INPUT)
     result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
   return result;
 }
 
 SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {
-  return solveVertexFrom(p, vertex, vec3(0.0f), false SPEC_REFLECTOR_ARG);
+  return solveVertexFrom(p, vertex, vec3(0.0f) SPEC_REFLECTOR_ARG);
 }
 
 SPEC_SHARED_END

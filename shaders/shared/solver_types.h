@@ -16,9 +16,6 @@ SPEC_SHARED_BEGIN
 #define SPEC_SOLVER_UNSTABLE 5u        // concave mirror: P is a saddle or a near-degenerate
                                        // extremum (the middle zone of the paper's 4.4)
 #define SPEC_SOLVER_STATUS_COUNT 6u
-// Not a status a solve reports: solveVertexFrom with `decideOnly` for a vertex
-// that needs iterating.
-#define SPEC_SOLVER_PENDING 0xffffffffu
 
 // Beyond this coordinate magnitude squared lengths overflow float: a vertex,
 // eye, O or shape centre past it is invalid_input (and the host refuses such an eye).

@@ -1,8 +1,6 @@
 // The module's skipping rules (SpecularSkipRule): each skips work a frame does
 // not need, is seen to skip it (stats, compiled pipelines), and leaves the
 // picture as it is with the rule turned off.
-#include <cstring>
-
 #include <gtest/gtest.h>
 
 #include "engine/image/compare.h"
@@ -26,7 +24,6 @@ class SkipRulesTest : public GpuTest {
     SpecularFrameStats stats{};
     uint32_t pipelinesAfterCreate = 0;
     uint32_t pipelinesAfterFrame = 0;
-    bool groupedLanes = false;  // the context's solver pipelines group their lanes
   };
 
   static uint32_t compiledSolverPipelines(const ReflectionRenderer& r) {
@@ -48,7 +45,6 @@ class SkipRulesTest : public GpuTest {
     run.frame = reflection::renderReflectionFrame(ctx(), commandPool(), r, t.camera);
     run.stats = r.exact.lastStats;
     run.pipelinesAfterFrame = compiledSolverPipelines(r);
-    run.groupedLanes = r.exact.context->solverPass.groupLanes;
     reflection::destroyReflectionRenderer(device(), r);
     return run;
   }
@@ -145,25 +141,6 @@ TEST_F(SkipRulesTest, VerticesInTheShadowLeaveBeforeIteratingAndThePictureStays)
   EXPECT_GE(ballIterationsOff, vertexCount(t.scene, hidden));  // iterating takes at least one each
   EXPECT_LE(iterationsOn + ballIterationsOff, iterationsOff);
   EXPECT_EQ(image::compareImages(on.frame.image, off.frame.image).maxError, 0.0);
-}
-
-// Lane grouping reorders which invocation solves which vertex, never the
-// answer: every result the same to the bit, on a scene where workgroups mix
-// vertices that leave at once (the mirror's shadow) with iterating ones.
-TEST_F(SkipRulesTest, GroupedLanesGiveTheSameResultsToTheBit) {
-  passes_test::TestScene t = passes_test::contactScene();
-  addHiddenBall(t);
-  const Run grouped = render(t, SPECULAR_SKIP_HIDDEN_INSTANCES);
-  const Run ungrouped = render(t, SPECULAR_SKIP_HIDDEN_INSTANCES | SPECULAR_SKIP_LANE_GROUPING);
-  EXPECT_TRUE(grouped.groupedLanes);
-  EXPECT_FALSE(ungrouped.groupedLanes);
-  ASSERT_EQ(grouped.frame.solves.size(), 1u);
-  ASSERT_EQ(ungrouped.frame.solves.size(), 1u);
-  const auto& a = grouped.frame.solves[0].results;
-  const auto& b = ungrouped.frame.solves[0].results;
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t v = 0; v < a.size(); ++v) ASSERT_EQ(std::memcmp(&a[v], &b[v], sizeof(a[v])), 0) << v;
-  EXPECT_EQ(image::compareImages(grouped.frame.image, ungrouped.frame.image).maxError, 0.0);
 }
 
 TEST_F(SkipRulesTest, OnlyTheSolverPipelineAFrameUsesIsCompiled) {
