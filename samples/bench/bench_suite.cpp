@@ -376,7 +376,7 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
   const scene::Scene shadow = makeScalingScene(vertices, CloudLayout::ShadowCone);
   const scene::Scene behind = makeScalingScene(vertices, CloudLayout::BehindCamera);
   const std::string suffix = " " + std::to_string(vertices);
-  // The vertex rules on shadow-cone scenes with the instance rule off (it
+  // The vertex rule on shadow-cone scenes with the instance rule off (it
   // would take the hidden objects out whole), at 100k and 1M vertices.
   const uint64_t largeVertices = o.quick ? 0 : 1000000;
   const scene::Scene largeShadow = o.quick ? scene::Scene{} : makeScalingScene(largeVertices, CloudLayout::ShadowCone);
