@@ -40,9 +40,21 @@ void keepWarmStart(SolverParams p, inout SolverResult result) {
 
 // solveVertex from the kept start where valid, keeping this answer's (with
 // flags 0, exactly solveVertex: one code path, since llvmpipe would run both
-// sides of a branch on a push constant).
+// sides of a branch on a push constant). A warm-started solve that does not
+// converge is solved again from the arc start, so the warm start never loses
+// a reflection the arc start finds: on a reflector that is not convex the kept
+// point can lie on a branch of reflections that has just ended (two of a
+// vertex's reflections meeting and vanishing as the eye moves), where the
+// iteration stalls (max_iterations) or ends on the back (no_reflection), and
+// the vertex came back converged on the next frame's arc start.
 SolverResult solveVertexWarm(SolverParams p, SolverResult previous, vec4 vertex) {
-  SolverResult result = solveVertexFrom(p, vertex.xyz, warmStartDirection(p, previous, vertex));
+  vec3 warm = warmStartDirection(p, previous, vertex);
+  SolverResult result = solveVertexFrom(p, vertex.xyz, warm);
+  if (result.status != SPEC_SOLVER_CONVERGED && dot(warm, warm) > 0.0f) {
+    uint spent = result.iterations;
+    result = solveVertexFrom(p, vertex.xyz, vec3(0.0f));
+    result.iterations += spent;
+  }
   keepWarmStart(p, result);
   return result;
 }
