@@ -8,33 +8,92 @@
 
 namespace spec::demo {
 
-scene::Mesh makeSphericalCap(float radius, float halfAngle, uint32_t segments, uint32_t rings) {
-  scene::Mesh cap;
-  cap.name = "spherical cap";
-  for (uint32_t i = 0; i <= rings; ++i) {
-    const float theta = halfAngle * float(i) / float(rings);
+namespace {
+
+// One point of a profile in the (radius, height) half-plane, with the unit
+// normal the surface has there (radial and height components).
+struct ProfilePoint {
+  glm::vec2 point;
+  glm::vec2 normal;
+};
+
+// The surface of revolution of `profile` about +Y, `segments` around (the
+// seam at +X, +Z a quarter of the way round), each triangle wound
+// counter-clockwise seen from the side its vertices' normals point to. Rows
+// that touch the axis make zero-area triangles, which are left out.
+scene::Mesh revolve(const std::string& name, const std::vector<ProfilePoint>& profile, uint32_t segments) {
+  scene::Mesh mesh;
+  mesh.name = name;
+  const uint32_t rows = uint32_t(profile.size());
+  for (uint32_t i = 0; i < rows; ++i) {
     for (uint32_t j = 0; j <= segments; ++j) {
       const float phi = 6.2831853f * float(j) / float(segments);
-      const glm::vec3 d(std::sin(theta) * std::cos(phi), -std::cos(theta), std::sin(theta) * std::sin(phi));
-      cap.vertices.push_back({radius * d, -d, {float(j) / float(segments), float(i) / float(rings)}});
+      const glm::vec3 radial(std::cos(phi), 0.0f, std::sin(phi));
+      const ProfilePoint& q = profile[i];
+      const glm::vec3 normal = glm::normalize(q.normal.x * radial + glm::vec3(0.0f, q.normal.y, 0.0f));
+      mesh.vertices.push_back({q.point.x * radial + glm::vec3(0.0f, q.point.y, 0.0f), normal,
+                               {float(j) / float(segments), float(i) / float(rows - 1)}});
     }
   }
   const uint32_t row = segments + 1;
   auto triangle = [&](uint32_t a, uint32_t b, uint32_t c) {
-    const glm::vec3 pa = cap.vertices[a].position, pb = cap.vertices[b].position, pc = cap.vertices[c].position;
+    const glm::vec3 pa = mesh.vertices[a].position, pb = mesh.vertices[b].position, pc = mesh.vertices[c].position;
     const glm::vec3 n = glm::cross(pb - pa, pc - pa);
-    if (glm::dot(n, n) == 0.0f) return;  // at the pole
-    // Counter-clockwise seen from inside: the face normal points inwards.
-    if (glm::dot(n, cap.vertices[a].normal) < 0.0f) std::swap(b, c);
-    cap.indices.insert(cap.indices.end(), {a, b, c});
+    if (glm::dot(n, n) == 0.0f) return;  // at the axis
+    if (glm::dot(n, mesh.vertices[a].normal) < 0.0f) std::swap(b, c);
+    mesh.indices.insert(mesh.indices.end(), {a, b, c});
   };
-  for (uint32_t i = 0; i < rings; ++i)
+  for (uint32_t i = 0; i + 1 < rows; ++i)
     for (uint32_t j = 0; j < segments; ++j) {
       const uint32_t a = i * row + j, b = a + 1, c = a + row, d = c + 1;
       triangle(a, c, b);
       triangle(b, c, d);
     }
-  return cap;
+  return mesh;
+}
+
+// Samples the cubic Bezier curve a-b-c-d at `steps` + 1 evenly spaced
+// parameters (the first left out when `skipFirst`: it ends the previous
+// curve), with the normal on the left of the direction of travel.
+void appendBezier(std::vector<ProfilePoint>& profile, glm::vec2 a, glm::vec2 b, glm::vec2 c, glm::vec2 d,
+                  uint32_t steps, bool skipFirst) {
+  for (uint32_t k = skipFirst ? 1 : 0; k <= steps; ++k) {
+    const float t = float(k) / float(steps), s = 1.0f - t;
+    const glm::vec2 point = s * s * s * a + 3.0f * s * s * t * b + 3.0f * s * t * t * c + t * t * t * d;
+    const glm::vec2 tangent = 3.0f * (s * s * (b - a) + 2.0f * s * t * (c - b) + t * t * (d - c));
+    profile.push_back({point, glm::normalize(glm::vec2(-tangent.y, tangent.x))});
+  }
+}
+
+}  // namespace
+
+scene::Mesh makeSphericalCap(float radius, float halfAngle, uint32_t segments, uint32_t rings) {
+  std::vector<ProfilePoint> profile;
+  for (uint32_t i = 0; i <= rings; ++i) {
+    const float theta = halfAngle * float(i) / float(rings);
+    // The inward normal: the concave side is the front.
+    profile.push_back({radius * glm::vec2(std::sin(theta), -std::cos(theta)), {-std::sin(theta), std::cos(theta)}});
+  }
+  return revolve("spherical cap", profile, segments);
+}
+
+// The dome's apex, Newell units: the knob's foot (radius 0.2 at height 2.7)
+// rests just inside it.
+constexpr float kKettleDomeApex = 2.71f;
+
+scene::Mesh makeKettleBody(uint32_t segments, uint32_t stepsPerCurve) {
+  // From the apex down: the dome, Newell's upper body, a convex foot and the
+  // flat bottom, as (radius, height) control points; each curve leaves in the
+  // direction the previous one arrived, so the profile is tangent-continuous,
+  // and every control polygon turns the same way, so it is convex.
+  const glm::vec2 top(1.5f, 2.4f), towardsTop(-0.25f, 0.525f);  // the body's top edge, its tangent upwards
+  std::vector<ProfilePoint> profile;
+  appendBezier(profile, {0.0f, kKettleDomeApex}, {0.8f, kKettleDomeApex}, top + 0.25f * towardsTop, top,
+               stepsPerCurve, false);
+  appendBezier(profile, top, {1.75f, 1.875f}, {2.0f, 1.35f}, {2.0f, 0.9f}, stepsPerCurve, true);
+  appendBezier(profile, {2.0f, 0.9f}, {2.0f, 0.35f}, {1.7f, 0.0f}, {1.2f, 0.0f}, stepsPerCurve, true);
+  appendBezier(profile, {1.2f, 0.0f}, {0.8f, 0.0f}, {0.4f, 0.0f}, {0.0f, 0.0f}, stepsPerCurve, true);
+  return revolve("kettle body", profile, segments);
 }
 
 namespace {

@@ -23,11 +23,13 @@ constexpr float kPi = 3.14159265f;
 constexpr float kRoomHalf = 3.0f;
 constexpr float kRoomHeight = 3.0f;
 constexpr float kTableHeight = 0.775f;
-// Newell units to metres: the kettle body's radius of 2 becomes 24 cm.
+// Newell units to metres: the kettle body's radius of 2 becomes 24 cm. The
+// body is the demo's own, smooth and convex (makeKettleBody, and why there);
+// knob, handle and spout are the teapot's.
 constexpr float kKettleScale = 0.12f;
 constexpr uint32_t kKettleTessellation = 16;
-// The body is widest (radius 2, vertical tangent) at Newell height 0.9 on its
-// quadrant seams; a ball of that height's radius resting on the table touches
+// The body is widest (radius 2, vertical tangent) at Newell height 0.9, a row
+// of its vertices; a ball of that height's radius resting on the table touches
 // it there, at the height of its own centre.
 constexpr float kBallRadius = 0.9f * kKettleScale;
 constexpr float kBodyRadius = 2.0f * kKettleScale;
@@ -112,7 +114,9 @@ void addReflectors(scene::Scene& scene, DemoRig& rig) {
   const uint32_t ceramic = addMaterial(scene, "dark ceramic", {0.10f, 0.12f, 0.30f}, 0.0f, 0.5f);
   rig.kettleBody = uint32_t(scene.instances.size());
   scene::Instance& body =
-      addInstance(scene, "kettle body", addMesh(scene, std::move(kettle.body), "kettle body"), mirror, place);
+      addInstance(scene, "kettle body",
+                  addMesh(scene, makeKettleBody(4 * kKettleTessellation, kKettleTessellation), "kettle body"), mirror,
+                  place);
   body.reflector = scene::Reflector{scene::ReflectorShape::Mesh,
                                     glm::vec3(place * glm::vec4(scene::teapotBodyCenter(), 1.0f))};
   addInstance(scene, "kettle knob", addMesh(scene, std::move(kettle.knob), "kettle knob"), ceramic, place);

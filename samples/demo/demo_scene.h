@@ -1,6 +1,7 @@
 #pragma once
 // The sample game scene: a closed room with textured floor and walls, a table,
-// a shiny kettle on it (the teapot body, a mesh reflector), a chrome sphere on
+// a shiny kettle on it (a smooth convex body of revolution with the teapot's
+// knob, handle and spout: a mesh reflector), a chrome sphere on
 // the table and a concave mirror on the wall (an open reflector, solved as the
 // inside of its sphere clipped by its rim's plane), a
 // character-like figure walking round the table, a ball rolling up to the
