@@ -26,5 +26,5 @@ specular_add_test(specular_demo_temporal_tests
 
 # Stability over a slow camera move along the demo's path.
 specular_add_test(specular_demo_stability_tests
-  SOURCES demo_stability_test.cpp
+  SOURCES demo_stability_test.cpp stationary_points.cpp
   LIBS specular_demo specular_scene specular_solver specular_test_support)

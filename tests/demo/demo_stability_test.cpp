@@ -2,9 +2,10 @@
 // (the scene frozen at frame 100, the camera of frames 100..111): from one
 // frame to the next, no converged vertex's reflection jumps on screen by more
 // than a bound derived from the camera's own motion, and no vertex flips
-// between converged and another status and back. The exact method is
-// asserted; the environment map's and the reference's figures (on the chrome
-// sphere, where both have closed forms) are printed beside it.
+// between converged and another status and back where the reference says its
+// reflection is there all along. The exact method is asserted on all three
+// reflectors; the environment map's and the reference's figures (on the
+// chrome sphere, where both have closed forms) are printed beside it.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,8 +16,12 @@
 #include "engine/scene/camera.h"
 #include "reflection/shape/reflector_surface.h"
 #include "reflection/solver/ground_truth.h"
+#include "reflection/solver/reflector_cube_map.h"
+#include "reflection/solver/reflector_model.h"
 #include "samples/demo/demo_renderer.h"
+#include "samples/host/reflection_frame.h"
 #include "samples/host/reflector_setup.h"
+#include "tests/demo/stationary_points.h"
 #include "tests/support/gpu_test.h"
 
 namespace spec::demo {
@@ -55,6 +60,11 @@ struct Stability {
   uint64_t overBound = 0;
   uint64_t flips = 0;            // vertices converged, not, converged (or the reverse) in three frames
   uint64_t everConverged = 0;    // vertices converged in some frame
+  struct Flip {
+    size_t vertex;
+    size_t frame;  // the first of the three
+  };
+  std::vector<Flip> flipped;  // the first flip of each vertex that flips
 };
 
 // The bound: the reflection may move twice as far as the camera's own motion
@@ -90,6 +100,7 @@ Stability measure(const Track& track, const std::vector<scene::Camera>& cameras,
     for (size_t f = 0; f + 2 < frames; ++f)
       if (track.converged[f][v] == track.converged[f + 2][v] && track.converged[f][v] != track.converged[f + 1][v]) {
         ++s.flips;
+        s.flipped.push_back({v, f});
         break;
       }
   }
@@ -103,18 +114,69 @@ void print(const char* method, const char* reflector, const Stability& s) {
               (unsigned long long)s.jumps, (unsigned long long)s.flips, (unsigned long long)s.everConverged);
 }
 
-// The kettle is the exception. Its body is smooth but for two creases: the
-// flat ring Newell's rim was replaced by, between body and lid, and the edge
-// of its flat bottom (engine/scene's teapot). There the path length is not
-// smooth, a vertex may have no stationary point or two, and the solver's
-// answer jumps or stops converging from frame to frame. Measured on lavapipe,
-// 2026-12-15, warm started: 860 of 154143 steps (0.56%) over the bound and 991
-// of the 15257 vertices that converged at all (6.5%) flipping, nearly all
-// with P within 0.12 m below the lid's top; with the arc start (warmStart
-// off) 3435 steps and 1692 vertices. The bounds are about 1.5x the
-// warm-started measurement.
-constexpr double kKettleJumpShare = 0.0085;
-constexpr double kKettleFlipShare = 0.0975;
+// A flip is the solver's fault where, in a frame it did not converge next to
+// one where it did, the reference (stationaryPointsNear: a dense search of the
+// same model of the reflector) has a reflection within the jump bound of the
+// converged one, visible beyond the solver's accuracy. A reflection on the
+// silhouette to within that accuracy (its facing cosine within the solver's
+// visibility slack, the angle the tolerance of 0.25 px subtends at P) may be
+// reported either way, and one that the reference does not have near there
+// vanished for real.
+struct DenseReference {
+  reflection::ReflectorModel model;
+  std::vector<gpu_shared::SolverParams> params;  // per camera
+  std::vector<glm::vec3> vertices;               // world space, per vertex
+};
+
+// What the reference has within `bound` pixels of a converged answer (seen in
+// camera `from`) at camera `at`.
+enum class Nearby { Nothing, OnSilhouette, Visible };
+
+Nearby referenceNear(const DenseReference& reference, const std::vector<scene::Camera>& cameras, size_t vertex,
+                     size_t at, size_t from, const glm::vec3& convergedPoint, double bound) {
+  glm::vec2 seen;
+  if (!scene::projectToPixel(cameras[from], kWidth, kHeight, convergedPoint, seen)) return Nearby::Nothing;
+  const gpu_shared::SolverParams& p = reference.params[at];
+  // The search reaches twice the bound, as an angle at O.
+  const glm::vec3 origin(p.origin);
+  const float radians = float(2.0 * bound / p.eye.w) * glm::distance(glm::vec3(p.eye), convergedPoint) /
+                        glm::distance(convergedPoint, origin);
+  Nearby nearby = Nearby::Nothing;
+  for (const StationaryPoint& s : stationaryPointsNear(p, reference.model.cubeMap.get(), reference.vertices[vertex],
+                                                       convergedPoint, glm::clamp(radians, 1e-3f, 0.3f))) {
+    glm::vec2 pixel;
+    if (!s.onReflector || s.facingOverSlack < -1.0f ||
+        !scene::projectToPixel(cameras[at], kWidth, kHeight, s.point, pixel) || glm::distance(pixel, seen) > bound)
+      continue;
+    if (s.facingOverSlack > 1.0f) return Nearby::Visible;
+    nearby = Nearby::OnSilhouette;
+  }
+  return nearby;
+}
+
+struct FlipCauses {
+  uint64_t missed = 0;        // the reference's reflection was there, visible: the solver's fault
+  uint64_t onSilhouette = 0;  // within the solver's accuracy of the silhouette
+  uint64_t vanished = 0;      // the reference has no reflection near there either
+};
+
+FlipCauses explainFlips(const Stability& s, const Track& track, const DenseReference& reference,
+                        const std::vector<scene::Camera>& cameras, const std::vector<float>& shifts) {
+  FlipCauses causes;
+  for (const Stability::Flip& flip : s.flipped) {
+    const size_t f = flip.frame, v = flip.vertex;
+    // The frames that did not converge, each next to one that did.
+    const bool middleFailed = track.converged[f][v];
+    const size_t failed[2] = {middleFailed ? f + 1 : f, middleFailed ? f + 1 : f + 2};
+    const size_t converged[2] = {middleFailed ? f : f + 1, middleFailed ? f + 2 : f + 1};
+    Nearby worst = Nearby::Nothing;
+    for (int k = 0; k < 2; ++k)
+      worst = std::max(worst, referenceNear(reference, cameras, v, failed[k], converged[k],
+                                            track.points[converged[k]][v], jumpBound(shifts[f + k])));
+    ++(worst == Nearby::Visible ? causes.missed : worst == Nearby::OnSilhouette ? causes.onSilhouette : causes.vanished);
+  }
+  return causes;
+}
 
 class DemoStabilityTest : public testing::GpuTest {};
 
@@ -143,21 +205,37 @@ TEST_F(DemoStabilityTest, ReflectionsFollowTheCameraWithoutJumpsOrFlips) {
       }
     }
   }
+  // The reference sees each reflector as the solver does: the analytic ones
+  // in closed form, the kettle through a cube map of the same size, traced on
+  // the CPU from the same mesh through the same texel directions.
+  DenseReference dense;
+  for (const scene::Instance& instance : demo.scene.instances)
+    for (const scene::Vertex& vertex : demo.scene.meshes[instance.mesh].vertices)
+      dense.vertices.push_back(glm::vec3(instance.transform * glm::vec4(vertex.position, 1.0f)));
   const char* names[] = {"kettle", "chrome sphere", "concave mirror"};
   for (size_t r = 0; r < setups.size(); ++r) {
+    dense.model = setups[r].model;
+    if (dense.model.evaluation == reflection::ReflectorEvaluation::CubeMap)
+      dense.model = reflection::cubeMapReflector(std::make_shared<const reflection::ReflectorCubeMap>(
+          reflection::buildCubeMapFromMesh(demo.scene, setups[r].surface.instance, setups[r].surface.center,
+                                           reflection::ReflectionRenderOptions{}.meshCubeFaceSize)));
+    dense.params.clear();
+    for (const scene::Camera& camera : cameras)
+      dense.params.push_back(reflection::makeSolverParams(
+          dense.model, reflection::solverView(camera, kWidth, kHeight), options.solver, 1));
     std::vector<float> shifts;
     for (size_t f = 0; f + 1 < cameras.size(); ++f)
       shifts.push_back(cameraShift(cameras[f], cameras[f + 1], setups[r].boundsMin, setups[r].boundsMax));
     const Stability s = measure(exact[r], cameras, shifts);
+    const FlipCauses causes = explainFlips(s, exact[r], dense, cameras, shifts);
     print("exact", names[r], s);
+    std::printf("        %-14s flips: %llu with the reference's reflection visible there all along, %llu on the "
+                "silhouette within the tolerance, %llu where the reference's vanishes too\n",
+                names[r], (unsigned long long)causes.missed, (unsigned long long)causes.onSilhouette,
+                (unsigned long long)causes.vanished);
     EXPECT_GT(s.jumps, 10000u) << names[r];
-    if (r == 0) {
-      EXPECT_LE(double(s.overBound), kKettleJumpShare * double(s.jumps));
-      EXPECT_LE(double(s.flips), kKettleFlipShare * double(s.everConverged));
-      continue;
-    }
     EXPECT_EQ(s.overBound, 0u) << names[r] << ": worst jump " << s.worstJumpPixels << " px";
-    EXPECT_EQ(s.flips, 0u) << names[r];
+    EXPECT_EQ(causes.missed, 0u) << names[r] << ": " << s.flips << " vertices flip status";
   }
 
   // The chrome sphere by the reference (the exact reflection point, double
