@@ -396,7 +396,8 @@ typedef struct SpecularContextDesc {
    * vertex numbering (instances and meshes) is drawn, and both the vertex and
    * the eye moved less than SPECULAR_WARM_START_MAX_MOTION of their distance
    * from the reflector's O (in the reflector's own space); otherwise from the
-   * usual start. Answers agree with a cold start within tolerancePixels. The
+   * usual start, as is a warm-started solve that does not converge. Answers
+   * agree with a cold start within tolerancePixels. The
    * robust solver only (SPECULAR_SOLVER_RH06 keeps its own start). */
   VkBool32 warmStart;
   /* VK_TRUE: a reflector whose inputs are those of the slot's last frame
