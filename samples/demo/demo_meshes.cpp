@@ -88,8 +88,12 @@ scene::Mesh makeKettleBody(uint32_t segments, uint32_t stepsPerCurve) {
   // and every control polygon turns the same way, so it is convex.
   const glm::vec2 top(1.5f, 2.4f), towardsTop(-0.25f, 0.525f);  // the body's top edge, its tangent upwards
   std::vector<ProfilePoint> profile;
-  appendBezier(profile, {0.0f, kKettleDomeApex}, {0.8f, kKettleDomeApex}, top + 0.25f * towardsTop, top,
-               stepsPerCurve, false);
+  // The dome's last three control points lie on the body's straight top, as
+  // the body's first three do: no curvature on either side of the seam (with
+  // a jump of curvature there, the solve from the arc start stalled beside two
+  // reflections at the seam over the demo's camera move).
+  const glm::vec2 domeShoulder = top + ((kKettleDomeApex - top.y) / towardsTop.y) * towardsTop;
+  appendBezier(profile, {0.0f, kKettleDomeApex}, domeShoulder, top + 0.25f * towardsTop, top, stepsPerCurve, false);
   appendBezier(profile, top, {1.75f, 1.875f}, {2.0f, 1.35f}, {2.0f, 0.9f}, stepsPerCurve, true);
   appendBezier(profile, {2.0f, 0.9f}, {2.0f, 0.35f}, {1.7f, 0.0f}, {1.2f, 0.0f}, stepsPerCurve, true);
   appendBezier(profile, {1.2f, 0.0f}, {0.8f, 0.0f}, {0.4f, 0.0f}, {0.0f, 0.0f}, stepsPerCurve, true);
