@@ -178,64 +178,100 @@ FlipCauses explainFlips(const Stability& s, const Track& track, const DenseRefer
   return causes;
 }
 
-class DemoStabilityTest : public testing::GpuTest {};
-
-TEST_F(DemoStabilityTest, ReflectionsFollowTheCameraWithoutJumpsOrFlips) {
-  DemoOptions options;
-  options.width = kWidth;
-  options.height = kHeight;
-  options.shadowResolution = 128;
-  options.keepSolverResults = true;
-  DemoRenderer renderer(&ctx(), commandPool(), options);
-  const DemoScene& demo = renderer.demo();
-  const std::vector<reflection::ReflectorSetup> setups = demoReflectorSetups(demo);
-  std::vector<scene::Camera> cameras;
-  std::vector<Track> exact(setups.size());
+// The exact method's answers over the camera move, per reflector, and the cameras.
+std::vector<Track> trackCameraMove(DemoRenderer& renderer, size_t reflectors, std::vector<scene::Camera>& cameras) {
+  std::vector<Track> tracks(reflectors);
+  cameras.clear();
   for (uint32_t i = 0; i < kCameraFrames; ++i) {
     const DemoFrame frame = renderer.render(kPoseFrame, kPoseFrame + i);
-    cameras.push_back(demo.scene.cameras.at(0));
-    ASSERT_EQ(frame.solves.size(), setups.size());
-    for (size_t r = 0; r < setups.size(); ++r) {
-      ASSERT_TRUE(frame.solves[r].onScreen) << "reflector " << r << " at camera frame " << kPoseFrame + i;
-      std::vector<glm::vec3>& points = exact[r].points.emplace_back();
-      std::vector<bool>& converged = exact[r].converged.emplace_back();
+    cameras.push_back(renderer.demo().scene.cameras.at(0));
+    EXPECT_EQ(frame.solves.size(), reflectors);
+    for (size_t r = 0; r < reflectors && r < frame.solves.size(); ++r) {
+      EXPECT_TRUE(frame.solves[r].onScreen) << "reflector " << r << " at camera frame " << kPoseFrame + i;
+      std::vector<glm::vec3>& points = tracks[r].points.emplace_back();
+      std::vector<bool>& converged = tracks[r].converged.emplace_back();
       for (const gpu_shared::SolverResult& result : frame.solves[r].results) {
         points.push_back(glm::vec3(result.pointLength));
         converged.push_back(result.status == SPEC_SOLVER_CONVERGED);
       }
     }
   }
+  return tracks;
+}
+
+DemoOptions stabilityOptions(bool warmStart) {
+  DemoOptions options;
+  options.width = kWidth;
+  options.height = kHeight;
+  options.shadowResolution = 128;
+  options.keepSolverResults = true;
+  options.warmStart = warmStart;
+  return options;
+}
+
+class DemoStabilityTest : public testing::GpuTest {};
+
+// With warm start, as the demo runs, and from the arc start every frame (so
+// the warm start's fallback to the arc start hides no fault of the solver's,
+// and the warm start loses nothing the arc start finds).
+TEST_F(DemoStabilityTest, ReflectionsFollowTheCameraWithoutJumpsOrFlips) {
+  DemoScene demo = makeDemoScene();
+  poseDemoScene(demo, kPoseFrame);  // as the renderer poses it below
+  const std::vector<reflection::ReflectorSetup> setups = demoReflectorSetups(demo);
+  const char* names[] = {"kettle", "chrome sphere", "concave mirror"};
+  ASSERT_EQ(setups.size(), std::size(names));
   // The reference sees each reflector as the solver does: the analytic ones
   // in closed form, the kettle through a cube map of the same size, traced on
   // the CPU from the same mesh through the same texel directions.
-  DenseReference dense;
-  for (const scene::Instance& instance : demo.scene.instances)
-    for (const scene::Vertex& vertex : demo.scene.meshes[instance.mesh].vertices)
-      dense.vertices.push_back(glm::vec3(instance.transform * glm::vec4(vertex.position, 1.0f)));
-  const char* names[] = {"kettle", "chrome sphere", "concave mirror"};
+  std::vector<DenseReference> dense(setups.size());
   for (size_t r = 0; r < setups.size(); ++r) {
-    dense.model = setups[r].model;
-    if (dense.model.evaluation == reflection::ReflectorEvaluation::CubeMap)
-      dense.model = reflection::cubeMapReflector(std::make_shared<const reflection::ReflectorCubeMap>(
+    dense[r].model = setups[r].model;
+    if (dense[r].model.evaluation == reflection::ReflectorEvaluation::CubeMap)
+      dense[r].model = reflection::cubeMapReflector(std::make_shared<const reflection::ReflectorCubeMap>(
           reflection::buildCubeMapFromMesh(demo.scene, setups[r].surface.instance, setups[r].surface.center,
                                            reflection::ReflectionRenderOptions{}.meshCubeFaceSize)));
-    dense.params.clear();
-    for (const scene::Camera& camera : cameras)
-      dense.params.push_back(reflection::makeSolverParams(
-          dense.model, reflection::solverView(camera, kWidth, kHeight), options.solver, 1));
-    std::vector<float> shifts;
-    for (size_t f = 0; f + 1 < cameras.size(); ++f)
-      shifts.push_back(cameraShift(cameras[f], cameras[f + 1], setups[r].boundsMin, setups[r].boundsMax));
-    const Stability s = measure(exact[r], cameras, shifts);
-    const FlipCauses causes = explainFlips(s, exact[r], dense, cameras, shifts);
-    print("exact", names[r], s);
-    std::printf("        %-14s flips: %llu with the reference's reflection visible there all along, %llu on the "
-                "silhouette within the tolerance, %llu where the reference's vanishes too\n",
-                names[r], (unsigned long long)causes.missed, (unsigned long long)causes.onSilhouette,
-                (unsigned long long)causes.vanished);
-    EXPECT_GT(s.jumps, 10000u) << names[r];
-    EXPECT_EQ(s.overBound, 0u) << names[r] << ": worst jump " << s.worstJumpPixels << " px";
-    EXPECT_EQ(causes.missed, 0u) << names[r] << ": " << s.flips << " vertices flip status";
+    for (const scene::Instance& instance : demo.scene.instances)
+      for (const scene::Vertex& vertex : demo.scene.meshes[instance.mesh].vertices)
+        dense[r].vertices.push_back(glm::vec3(instance.transform * glm::vec4(vertex.position, 1.0f)));
+  }
+
+  std::vector<scene::Camera> cameras;
+  std::vector<Track> warmTracks;
+  for (const bool warmStart : {true, false}) {
+    const DemoOptions options = stabilityOptions(warmStart);
+    DemoRenderer renderer(&ctx(), commandPool(), options);
+    const std::vector<Track> exact = trackCameraMove(renderer, setups.size(), cameras);
+    ASSERT_EQ(cameras.size(), kCameraFrames);
+    if (warmStart) warmTracks = exact;
+    // The warm start never loses a reflection the arc start finds: a warm
+    // solve that does not converge is solved again from the arc start.
+    for (size_t r = 0; !warmStart && r < setups.size(); ++r) {
+      uint64_t lost = 0;
+      for (size_t f = 0; f < kCameraFrames; ++f)
+        for (size_t v = 0; v < exact[r].converged[f].size(); ++v)
+          lost += exact[r].converged[f][v] && !warmTracks[r].converged[f][v];
+      EXPECT_EQ(lost, 0u) << names[r] << ": vertex frames converged from the arc start, not warm started";
+    }
+    const char* method = warmStart ? "exact" : "arc";
+    for (size_t r = 0; r < setups.size(); ++r) {
+      dense[r].params.clear();
+      for (const scene::Camera& camera : cameras)
+        dense[r].params.push_back(reflection::makeSolverParams(
+            dense[r].model, reflection::solverView(camera, kWidth, kHeight), options.solver, 1));
+      std::vector<float> shifts;
+      for (size_t f = 0; f + 1 < cameras.size(); ++f)
+        shifts.push_back(cameraShift(cameras[f], cameras[f + 1], setups[r].boundsMin, setups[r].boundsMax));
+      const Stability s = measure(exact[r], cameras, shifts);
+      const FlipCauses causes = explainFlips(s, exact[r], dense[r], cameras, shifts);
+      print(method, names[r], s);
+      std::printf("        %-14s flips: %llu with the reference's reflection visible there all along, %llu on the "
+                  "silhouette within the tolerance, %llu where the reference's vanishes too\n",
+                  names[r], (unsigned long long)causes.missed, (unsigned long long)causes.onSilhouette,
+                  (unsigned long long)causes.vanished);
+      EXPECT_GT(s.jumps, 10000u) << method << " " << names[r];
+      EXPECT_EQ(s.overBound, 0u) << method << " " << names[r] << ": worst jump " << s.worstJumpPixels << " px";
+      EXPECT_EQ(causes.missed, 0u) << method << " " << names[r] << ": " << s.flips << " vertices flip status";
+    }
   }
 
   // The chrome sphere by the reference (the exact reflection point, double
