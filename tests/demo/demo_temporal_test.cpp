@@ -62,10 +62,10 @@ void compare(const gpu_shared::SolverResult& x, const gpu_shared::SolverResult& 
 // Frames 101..107 of the demo, each solved from the arc start and, in a
 // second renderer, warm started from its previous frame. Measured on lavapipe,
 // 2026-12-15 (iterations per vertex converged in both, arc -> warm): kettle
-// 2.95 -> 1.34, chrome sphere 1.02 -> 1.02 and concave mirror 1.01 -> 1.01
+// 2.98 -> 1.38, chrome sphere 1.02 -> 1.02 and concave mirror 1.01 -> 1.01
 // (spheres keep the arc start, see temporal_reuse.cpp); none of those
-// vertices ends more than 0.5 px apart, and 0.02% of the kettle's converge
-// from the arc start only. The bounds leave room for a reflector that is not
+// vertices ends more than 0.5 px apart, and none converges from the arc start
+// only. The bounds leave room for a reflector that is not
 // convex, where a vertex can have several reflections and the two starts may
 // find different ones (the teapot body: 3.4% apart).
 TEST_F(DemoTemporalTest, WarmStartTakesFewerIterationsAndAgreesWithTheArcStart) {
