@@ -21,6 +21,7 @@
 #include "samples/demo/demo_renderer.h"
 #include "samples/host/reflection_frame.h"
 #include "samples/host/reflector_setup.h"
+#include "tests/demo/demo_test_options.h"
 #include "tests/demo/stationary_points.h"
 #include "tests/support/gpu_test.h"
 
@@ -199,16 +200,6 @@ std::vector<Track> trackCameraMove(DemoRenderer& renderer, size_t reflectors, st
   return tracks;
 }
 
-DemoOptions stabilityOptions(bool warmStart) {
-  DemoOptions options;
-  options.width = kWidth;
-  options.height = kHeight;
-  options.shadowResolution = 128;
-  options.keepSolverResults = true;
-  options.warmStart = warmStart;
-  return options;
-}
-
 class DemoStabilityTest : public testing::GpuTest {};
 
 // With warm start, as the demo runs, and from the arc start every frame (so
@@ -238,7 +229,7 @@ TEST_F(DemoStabilityTest, ReflectionsFollowTheCameraWithoutJumpsOrFlips) {
   std::vector<scene::Camera> cameras;
   std::vector<Track> warmTracks;
   for (const bool warmStart : {true, false}) {
-    const DemoOptions options = stabilityOptions(warmStart);
+    const DemoOptions options = demoTestOptions(kWidth, kHeight, warmStart, true);
     DemoRenderer renderer(&ctx(), commandPool(), options);
     const std::vector<Track> exact = trackCameraMove(renderer, setups.size(), cameras);
     ASSERT_EQ(cameras.size(), kCameraFrames);

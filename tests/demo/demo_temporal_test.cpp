@@ -11,6 +11,7 @@
 
 #include "engine/scene/camera.h"
 #include "samples/demo/demo_renderer.h"
+#include "tests/demo/demo_test_options.h"
 #include "tests/support/gpu_test.h"
 
 namespace spec::demo {
@@ -20,16 +21,7 @@ constexpr uint32_t kWidth = 160, kHeight = 90;
 
 class DemoTemporalTest : public testing::GpuTest {
  protected:
-  DemoOptions options(bool warmStart, bool reuse) const {
-    DemoOptions o;
-    o.width = kWidth;
-    o.height = kHeight;
-    o.shadowResolution = 128;
-    o.keepSolverResults = true;
-    o.warmStart = warmStart;
-    o.reuseStaticSolutions = reuse;
-    return o;
-  }
+  DemoOptions options(bool warmStart, bool reuse) const { return demoTestOptions(kWidth, kHeight, warmStart, reuse); }
 };
 
 // Per reflector, what the two runs' answers to the same vertices say.
