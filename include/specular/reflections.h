@@ -418,6 +418,14 @@ typedef enum SpecularSkipRule {
   /* Solver pipelines are compiled when a frame first needs their variant
    * (solver, reflector kind, mirror side), not all at context creation. */
   SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES = 1u << 2,
+  /* The reflected scene is drawn only on the rectangle of the target that
+   * holds the reflector (its mesh's bounds, SpecularMeshDesc::boundsCenter
+   * and boundsRadius, projected; without them an analytic shape's bounds
+   * grown by 2%, a mesh shape's own), as a scissor, and a reflected triangle
+   * that covers no pixel centre of it (its reflection beside the rectangle or
+   * off screen, degenerate, or smaller than a pixel between centres) is not
+   * drawn. The reflector's mesh must lie inside those bounds. */
+  SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT = 1u << 5,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 

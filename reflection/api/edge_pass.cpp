@@ -170,6 +170,8 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     params.refineLevels = c.edges.mode == SPECULAR_EDGES_CLIP_AND_REFINE ? c.edges.refineLevels : 0;
     params.bisections = kBisections;
     params.minChordPixels = kMinChordInRefinePixels * c.edges.refinePixels;
+    params.cullTriangles = x.cullTriangles ? 1u : 0u;
+    params.screenRect = rectCorners(x.screenRect);
     std::memcpy(buffers.edgeParams.mapped, &params, sizeof(params));
 
     EdgeSets& s = sets[r];
@@ -233,7 +235,7 @@ void recordEdgePass(VkCommandBuffer cmd, const SpecularContext_T& c, const Frame
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
                       listed ? e.compute[x.params.kinds.y][x.params.kinds.z] : e.classify);
     for (uint32_t i = 0; i < plan.frame->instanceCount; ++i) {
-      if (i == x.host->instance) continue;  // not in itself
+      if (i == x.host->instance || !x.solves[i]) continue;  // not in itself, nor what it cannot show
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.computeLayout, 0, 1,
                               &plan.instanceMeshSets[i], 0, nullptr);
       gpu_shared::HostComputePush push{};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -108,6 +109,40 @@ glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld
   const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
   return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
 }
+
+// The rectangle of the target a ball (world centre, radius w) projects into,
+// within the extent: the projections of the corners of the cube about the
+// ball aligned with the view's axes bound it, as long as the cube lies in
+// front of the eye (else the whole extent). One pixel to spare on each side.
+VkRect2D screenRectOfBall(const glm::mat4& view, const glm::mat4& projection, VkExtent2D extent,
+                          const glm::vec4& ball) {
+  const VkRect2D whole{{0, 0}, extent};
+  const glm::vec3 center(view * glm::vec4(glm::vec3(ball), 1.0f));
+  const float radius = ball.w;
+  if (!(-center.z - radius > 1e-6f * std::max(1.0f, radius))) return whole;
+  glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 offset((corner & 1) ? radius : -radius, (corner & 2) ? radius : -radius,
+                           (corner & 4) ? radius : -radius);
+    const glm::vec4 clip = projection * glm::vec4(center + offset, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  const glm::vec2 size(float(extent.width), float(extent.height));
+  lo = glm::floor((lo * 0.5f + 0.5f) * size) - 1.0f;
+  hi = glm::ceil((hi * 0.5f + 0.5f) * size) + 1.0f;
+  if (!std::isfinite(lo.x + lo.y + hi.x + hi.y)) return whole;
+  const glm::vec2 x0 = glm::clamp(lo, glm::vec2(0.0f), size), x1 = glm::clamp(hi, glm::vec2(0.0f), size);
+  VkRect2D rect;
+  rect.offset = {int32_t(x0.x), int32_t(x0.y)};
+  rect.extent = {uint32_t(std::max(0.0f, x1.x - x0.x)), uint32_t(std::max(0.0f, x1.y - x0.y))};
+  return rect;
+}
+
+// How much an analytic reflector's own mesh, when its bounds are not given,
+// may stand out of the shape (a tessellation whose faces are tangent to it).
+constexpr float kAnalyticMeshSlack = 0.02f;
 
 // Radians to spare in the hidden-instance test, for float rounding in the
 // solver's own facing tests near the caps' rims.
@@ -238,6 +273,16 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     x.depthScale = std::max(radius, 1e-6f);
     x.onScreen = plan.worldVertices > 0 && sphereOnScreen(plan.viewProjection, center, radius);
     if (!x.onScreen) continue;
+    x.screenRect = {{0, 0}, f.extent};
+    if (!(c.desc.disabledSkipRules & SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT)) {
+      // The pixels the reflector covers: its mesh's, inside the mesh's bounds
+      // when the host gives them, else inside the shape's.
+      glm::vec4 bounds = worldBounds(mesh, objectToWorld);
+      if (!(bounds.w > 0.0f))
+        bounds = glm::vec4(center, radius * (x.cubeMap ? 1.0f : 1.0f + kAnalyticMeshSlack));
+      x.screenRect = screenRectOfBall(view, projection, f.extent, bounds);
+      x.cullTriangles = true;
+    }
     const SolverView localView{glm::vec3(x.worldToLocal * glm::vec4(plan.eye, 1.0f)),
                                worldView.pixelsPerRadian};
     x.params = makeSolverParams(model, localView, c.solver, plan.worldVertices);
@@ -267,6 +312,23 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     }
   }
   return plan;
+}
+
+glm::vec4 rectCorners(const VkRect2D& rect) {
+  const glm::vec2 origin(float(rect.offset.x), float(rect.offset.y));
+  return glm::vec4(origin, origin + glm::vec2(float(rect.extent.width), float(rect.extent.height)));
+}
+
+glm::mat4 FramePlan::worldToPixels() const {
+  // Clip x, y in [-w, w] to framebuffer pixels: (x / w * 0.5 + 0.5) * size.
+  const glm::vec2 half = 0.5f * glm::vec2(float(frame->extent.width), float(frame->extent.height));
+  glm::mat4 viewport(1.0f);
+  viewport[0][0] = half.x;
+  viewport[1][1] = half.y;
+  viewport[3][0] = half.x;
+  viewport[3][1] = half.y;
+  // Rows 0 and 1 of the product are x, y in pixels times w; row 3 is clip w.
+  return viewport * viewProjection;
 }
 
 namespace {

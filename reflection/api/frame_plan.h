@@ -40,6 +40,13 @@ struct PlannedReflector {
   bool reuseSolution = false;
   bool trackMotion = false;
   float depthScale = 1.0f;
+  // The rectangle of the target that holds the reflector's pixels: its bounds
+  // projected, within the extent (the whole extent with
+  // SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT off). The reflected scene's scissor;
+  // with cullTriangles the compaction drops the reflected triangles that
+  // cover no pixel centre of it.
+  VkRect2D screenRect{};
+  bool cullTriangles = false;
   uint32_t drawEntry = 0;  // its HostInstance
   VkDescriptorSet computeSet = VK_NULL_HANDLE;
   VkDescriptorSet drawSet = VK_NULL_HANDLE;
@@ -71,11 +78,17 @@ struct FramePlan {
   uint32_t lightCount = 0;
   std::optional<OwnShadowFrame> ownShadows;  // the module's own shadow maps this frame
 
+  // World to framebuffer pixels (x / w, y / w), w > 0 in front of the eye.
+  glm::mat4 worldToPixels() const;
+
   // One past host instance `instance`'s last world vertex.
   uint32_t vertexEnd(uint32_t instance) const {
     return instance + 1 < firstVertex.size() ? firstVertex[instance + 1] : worldVertices;
   }
 };
+
+// x0, y0, x1, y1 of `rect`, for the shaders' culling rectangles.
+glm::vec4 rectCorners(const VkRect2D& rect);
 
 // Throws ApiError (INVALID_ARGUMENT and the field) for a bad description.
 FramePlan planFrame(SpecularContext_T& context, const SpecularFrameDesc& frame);

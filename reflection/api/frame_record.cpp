@@ -261,8 +261,11 @@ class Recorder {
         if (i == x.host->instance || !x.solves[i]) continue;  // not in itself, nor what it cannot show
         bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
         gpu_shared::HostComputePush push{};
+        push.objectToLocal = plan_.worldToPixels();
         push.instance = i;
         push.command = i;
+        push.cullTriangles = x.cullTriangles ? 1u : 0u;
+        push.screenRect = rectCorners(x.screenRect);
         pushCompute(push);
         vkCmdDispatch(cmd_, groups(plan_.drawn[i].triangleCount), 1, 1);
       }
@@ -340,6 +343,8 @@ class Recorder {
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
     beginRendering(cmd_, f_.extent, &color, &depth, &depth);
 
+    // Nothing of this reflector lands outside its rectangle (frame_plan.h).
+    vkCmdSetScissor(cmd_, 0, 1, &x.screenRect);
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     bindDrawSets(x, x.meshSet, x.textureSet);
     const bool fromIds = c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;

@@ -128,8 +128,9 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
                  kDevice, reflector + "solver results" + vertices);
     ensureBuffer(ctx, r.commands,
                  VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand),
-                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice,
-                 reflector + "draw commands");
+                 // Copied out by tests that count the reflected triangles drawn.
+                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                 kDevice, reflector + "draw commands");
     ensureBuffer(ctx, r.compacted, VkDeviceSize(needs.indices) * sizeof(uint32_t),
                  kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice,
                  reflector + "compacted indices" + indices);

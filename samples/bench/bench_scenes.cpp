@@ -48,6 +48,17 @@ glm::vec3 behindCameraPosition(std::mt19937& random) {
   return {(unit(random) < 0.0f ? -1.0f : 1.0f) * beside(random), 0.5f + 2.0f * unit(random), 2.0f * unit(random)};
 }
 
+// Beyond the view's right edge, on the mirror's right (see OffScreenReflections).
+glm::vec3 offScreenPosition(std::mt19937& random) {
+  std::uniform_real_distribution<float> x(2.5f, 5.0f), y(-2.0f, 3.0f), z(-3.0f, 3.0f);
+  return {x(random), y(random), z(random)};
+}
+
+glm::vec3 distantPosition(std::mt19937& random) {
+  std::uniform_real_distribution<float> distance(20.0f, 40.0f);
+  return distance(random) * randomDirection(random);
+}
+
 }  // namespace
 
 const char* cloudLayoutName(CloudLayout layout) {
@@ -55,6 +66,8 @@ const char* cloudLayoutName(CloudLayout layout) {
     case CloudLayout::Around: return "around";
     case CloudLayout::ShadowCone: return "shadow cone";
     case CloudLayout::BehindCamera: return "behind camera";
+    case CloudLayout::OffScreenReflections: return "off-screen reflections";
+    case CloudLayout::Distant: return "distant";
   }
   return "unknown";
 }
@@ -73,19 +86,23 @@ scene::Scene makeScalingScene(uint64_t vertices, CloudLayout layout) {
   std::mt19937 random(uint32_t(7 + vertices));
   for (uint64_t i = 0; i < objects; ++i) {
     const bool hidden = layout != CloudLayout::Around && i % 10 != 0;
-    const glm::vec3 at = !hidden ? aroundPosition(random)
-                         : layout == CloudLayout::ShadowCone ? shadowPosition(random)
-                                                             : behindCameraPosition(random);
+    glm::vec3 at = aroundPosition(random);
+    if (hidden && layout == CloudLayout::ShadowCone) at = shadowPosition(random);
+    if (hidden && layout == CloudLayout::BehindCamera) at = behindCameraPosition(random);
+    if (hidden && layout == CloudLayout::OffScreenReflections) at = offScreenPosition(random);
+    if (hidden && layout == CloudLayout::Distant) at = distantPosition(random);
     scene::addInstance(scene, "object " + std::to_string(i), object, paint, scene::translation(at));
   }
   scene::addDirectionalLight(scene, "sun", {0.3f, -1.0f, -0.4f}, 2.0f);
   scene::Camera camera;
   camera.name = "bench";
   camera.eye = kEye;
-  camera.target = glm::vec3(0.0f);
+  // 45 degrees of field: the view's half width at the mirror is 2.5, so
+  // looking 2.1 to the left puts the mirror's right part beyond the edge.
+  camera.target = layout == CloudLayout::OffScreenReflections ? glm::vec3(-2.1f, 0.3f, 0.0f) : glm::vec3(0.0f);
   camera.yfovDegrees = 45.0f;
   camera.znear = 0.1f;
-  camera.zfar = 30.0f;
+  camera.zfar = layout == CloudLayout::Distant ? 50.0f : 30.0f;
   scene.cameras.push_back(camera);
   return scene;
 }

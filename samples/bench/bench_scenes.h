@@ -13,6 +13,12 @@ enum class CloudLayout {
   Around,        // in a shell of radius 1.6..4 around the mirror
   ShadowCone,    // 90% behind the mirror inside the eye's shadow, where it shows nothing
   BehindCamera,  // 90% behind the camera or beside it, outside the view
+  // The view turned left so that the mirror stands at its right edge, its
+  // right part off screen, and 90% of the objects beyond the view on the
+  // mirror's right: their reflections land on the part off screen, outside
+  // the mirror's screen rectangle.
+  OffScreenReflections,
+  Distant,       // 90% 20 to 40 mirror radii away: reflections of a pixel or less
 };
 const char* cloudLayoutName(CloudLayout layout);
 

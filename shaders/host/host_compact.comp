@@ -4,8 +4,11 @@
 // three vertices converged is appended to the instance's range of the
 // compacted index buffer (as the mesh's own index values) and counted in its
 // indirect draw. Order is not preserved; the depth test decides what is seen.
+// With push.cullTriangles, one that can put no fragment on the reflector's
+// pixels is dropped (host_reflected_cull.glsl).
 #include "shared/host_api.h"
 #include "shared/solver_types.h"
+#include "host_reflected_cull.glsl"
 
 layout(local_size_x = SPEC_HOST_LOCAL_SIZE) in;
 layout(push_constant) uniform Push { HostComputePush push; };
@@ -44,6 +47,12 @@ void main() {
   if (results[base + v0].status != SPEC_SOLVER_CONVERGED ||
       results[base + v1].status != SPEC_SOLVER_CONVERGED ||
       results[base + v2].status != SPEC_SOLVER_CONVERGED)
+    return;
+  if (push.cullTriangles != 0u &&
+      !reflectedTriangleCovers(reflectedPixel(push.objectToLocal, results[base + v0].pointLength.xyz),
+                               reflectedPixel(push.objectToLocal, results[base + v1].pointLength.xyz),
+                               reflectedPixel(push.objectToLocal, results[base + v2].pointLength.xyz),
+                               push.screenRect))
     return;
   uint slot = atomicAdd(commands[push.command].indexCount, 3u);
   uint out0 = instance.compactedFirst + slot;

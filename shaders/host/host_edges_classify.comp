@@ -5,7 +5,9 @@
 // reflected edges are all too short to be tested goes to the compacted index
 // list (as host_compact.comp does); one whose reflection ends inside it, or
 // with a longer edge, is listed for host_edges_*.comp; the rest is dropped
-// (no vertex reflects, or one was not solved).
+// (no vertex reflects, or one was not solved, or, with edge.cullTriangles, it
+// would be drawn as it is but covers no pixel centre of the reflector's
+// rectangle: host_reflected_cull.glsl).
 #include "shared/host_api.h"
 #include "shared/host_edges.h"
 #include "shared/solver_types.h"
@@ -15,6 +17,7 @@ layout(push_constant) uniform Push { HostComputePush push; };
 
 #include "host_geometry.glsl"
 #include "host_edges_common.glsl"
+#include "host_reflected_cull.glsl"
 
 layout(std430, set = 1, binding = SPEC_EDGE_WORK) writeonly buffer Work { uint work[]; };
 
@@ -38,6 +41,7 @@ void main() {
   for (uint k = 0u; k < 3u && !listed && edge.refineLevels > 0u; ++k)
     listed = testedChord(at[k], at[(k + 1u) % 3u]);
   if (!listed) {
+    if (edge.cullTriangles != 0u && !reflectedTriangleCovers(at[0], at[1], at[2], edge.screenRect)) return;
     uint slot = atomicAdd(commands[push.command].indexCount, 3u);
     for (uint k = 0u; k < 3u; ++k) compacted[instance.compactedFirst + slot + k] = v[k];
     return;

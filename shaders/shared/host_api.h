@@ -52,18 +52,20 @@ struct HostDrawPush {
   uint unused1;
 };
 
-// Push constant of the per-instance compute passes (96 bytes).
+// Push constant of the per-instance compute passes (112 bytes).
 struct HostComputePush {
   mat4 objectToLocal;   // instance object space -> the reflector's own space (results to
-                        // world: the reflector's localToWorld)
+                        // world: the reflector's localToWorld; compaction: world -> pixels,
+                        // x / w and y / w in framebuffer pixels, w > 0 in front of the eye)
   uint instance;        // HostInstance
   uint vertexCount;     // of the instance's mesh
   uint command;         // compaction: which indirect command (= instance)
   uint trackMotion;     // transform: 1 when the slot's positions are last frame's (warm start)
   float lengthScale;    // results to world: |PV| scale (the reflector's scale)
   uint resultCount;     // results to world: how many
-  uint unused1;
+  uint cullTriangles;   // compaction: 1 drops a triangle that covers no pixel centre of screenRect
   uint unused2;
+  vec4 screenRect;      // compaction: the reflector's pixels lie in x0 <= x < x1, y0 <= y < y1
 };
 
 SPEC_SHARED_END

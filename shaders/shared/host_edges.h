@@ -16,7 +16,7 @@ SPEC_SHARED_BEGIN
 // to be tested), and host_edges_*.comp works through that list alone, so its
 // invocations do alike work (llvmpipe runs 8 in step).
 
-// What the edge pass needs of one reflector in one frame (352 bytes).
+// What the edge pass needs of one reflector in one frame (368 bytes).
 struct HostEdgeParams {
   SolverParams solver;   // as the vertex solve (in the reflector's space)
   mat4 localToWorld;     // that space -> world (identity for an analytic reflector)
@@ -28,7 +28,9 @@ struct HostEdgeParams {
   uint refineLevels;     // halvings of an original edge at most; 0: clip only
   uint bisections;       // steps of the search for the end of the reflection on an edge
   float minChordPixels;  // a reflected edge shorter than this is not tested
-  uint unused0;
+  uint cullTriangles;    // 1: a triangle drawn as it is that covers no pixel centre of
+                         // screenRect is dropped (host_reflected_cull.glsl)
+  vec4 screenRect;       // the reflector's pixels lie in x0 <= x < x1, y0 <= y < y1
 };
 
 // One vertex of an extra reflected triangle (32 bytes): a point of the source
