@@ -260,7 +260,9 @@ void scalingSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOpti
   std::vector<Case> cases;
   for (uint64_t n : counts) cases.push_back({CloudLayout::Around, n});
   for (uint64_t n : o.quick ? std::vector<uint64_t>{10000} : std::vector<uint64_t>{100000, 1000000})
-    for (CloudLayout layout : {CloudLayout::ShadowCone, CloudLayout::BehindCamera}) cases.push_back({layout, n});
+    for (CloudLayout layout : {CloudLayout::ShadowCone, CloudLayout::BehindCamera,
+                               CloudLayout::OffScreenReflections, CloudLayout::Distant})
+      cases.push_back({layout, n});
   const int repeats = o.quick ? std::min(o.repeats, 3) : o.repeats;
   for (const Case& c : cases) {
     const scene::Scene scene = makeScalingScene(c.vertices, c.layout);
@@ -318,6 +320,8 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
   const uint64_t vertices = o.quick ? 10000 : 100000;
   const scene::Scene shadow = makeScalingScene(vertices, CloudLayout::ShadowCone);
   const scene::Scene behind = makeScalingScene(vertices, CloudLayout::BehindCamera);
+  const scene::Scene offScreen = makeScalingScene(vertices, CloudLayout::OffScreenReflections);
+  const scene::Scene distant = makeScalingScene(vertices, CloudLayout::Distant);
   const std::string suffix = " " + std::to_string(vertices);
   const std::vector<RuleCase> rules = {
       {"reflector own vertices", o.scene, o.sceneName,
@@ -328,6 +332,12 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
        "pass module solve"},
       {"forward frustum culling", &behind, "behind camera" + suffix,
        [](ReflectionRenderOptions& r) { r.renderer.cullOutsideView = false; }, "pass forward"},
+      {"outside reflector rect", &offScreen, "off-screen reflections" + suffix,
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT; },
+       "pass module reflected scene"},
+      {"outside reflector rect", &distant, "distant" + suffix,
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT; },
+       "pass module reflected scene"},
   };
   for (const RuleCase& rule : rules) {
     if (o.progress) o.progress("rule: " + rule.name);
