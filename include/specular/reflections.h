@@ -424,7 +424,10 @@ typedef enum SpecularSkipRule {
    * grown by 2%, a mesh shape's own), as a scissor, and a reflected triangle
    * that covers no pixel centre of it (its reflection beside the rectangle or
    * off screen, degenerate, or smaller than a pixel between centres) is not
-   * drawn. The reflector's mesh must lie inside those bounds. */
+   * drawn; on a sphere mirror seen from outside, an instance whose bounding
+   * sphere's reflections can all be proved to land outside the rectangle is
+   * neither solved nor drawn in it. The reflector's mesh must lie inside
+   * those bounds. */
   SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT = 1u << 5,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
@@ -751,7 +754,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
  * is 32 bytes times the frame's world-vertex count, and nothing when
  * that reflector was off screen (`bytesWritten` 0). Vertices a skipping rule
  * left unsolved (SpecularSkipRule: the reflector's own, an instance it cannot
- * show) read as no reflection: every 32-bit word of their result is
+ * show or shows only off its screen rectangle) read as no reflection: every 32-bit word of their result is
  * SPEC_SOLVER_NO_REFLECTION (2). For tests and tools. */
 SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
                                             uint32_t frameSlot, uint32_t reflectorIndex,

@@ -1,6 +1,7 @@
 #include "reflection/api/frame_plan.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -15,6 +16,7 @@
 #include "reflection/api/host_instance.h"
 #include "engine/base/error.h"
 #include "reflection/shape/ellipsoid_transform.h"
+#include "reflection/shape/sphere_lens.h"
 #include "reflection/shape/sphere_shadow.h"
 #include "reflection/solver/reflector_model.h"
 #include "shared/render_types.h"
@@ -148,15 +150,48 @@ constexpr float kAnalyticMeshSlack = 0.02f;
 // solver's own facing tests near the caps' rims.
 constexpr float kHiddenMargin = 1e-3f;
 
+// The planes, in world space, whose positive sides hold what projects into
+// `rect` (for points in front of the eye): pixel x >= x0 is
+// (row 0 - x0 row 3) . X >= 0 with worldToPixels' rows, and so on.
+std::array<glm::vec4, 4> rectPlanes(const glm::mat4& worldToPixels, const VkRect2D& rect) {
+  const glm::mat4 rows = glm::transpose(worldToPixels);
+  const glm::vec4 corners = rectCorners(rect);
+  return {rows[0] - corners.x * rows[3], corners.z * rows[3] - rows[0], rows[1] - corners.y * rows[3],
+          corners.w * rows[3] - rows[1]};
+}
+
+// True when every reflection of the ball in the convex sphere mirror x lands
+// outside its screen rectangle: the lens of the sphere that can hold them
+// (sphere_lens.h) lies beyond one of the rectangle's edges. The sphere must
+// lie in front of the eye, where those edges are planes through it.
+bool reflectionsOutsideRect(const FramePlan& plan, const PlannedReflector& x, const glm::vec4& ball) {
+  const glm::mat4 toPixels = plan.worldToPixels();
+  const glm::vec4 w = glm::transpose(toPixels)[3];
+  if (!(glm::dot(glm::vec3(w), glm::vec3(x.convexSphere)) + w.w > x.convexSphere.w * glm::length(glm::vec3(w))))
+    return false;
+  // What it cannot show at all is SPECULAR_SKIP_HIDDEN_INSTANCES' to skip.
+  if (ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) return false;
+  const std::optional<ReflectionLens> lens = reflectionLensOfBall(x.convexSphere, plan.eye, ball, kHiddenMargin);
+  if (!lens) return false;
+  for (const glm::vec4& plane : rectPlanes(toPixels, x.screenRect))
+    if (lensMaximum(*lens, plane) < 0.0f) return true;
+  return false;
+}
+
 // Which instances a reflector solves and draws: all but what the skipping
 // rules prove it cannot show.
 std::vector<uint8_t> solvedInstances(const SpecularContext_T& c, const FramePlan& plan, const PlannedReflector& x) {
   const SpecularFrameDesc& f = *plan.frame;
   std::vector<uint8_t> solves(f.instanceCount, 1);
-  if (x.convexSphere.w > 0.0f && !(c.desc.disabledSkipRules & SPECULAR_SKIP_HIDDEN_INSTANCES)) {
+  const bool hidden = !(c.desc.disabledSkipRules & SPECULAR_SKIP_HIDDEN_INSTANCES);
+  const bool outside = !(c.desc.disabledSkipRules & SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT);
+  if (x.convexSphere.w > 0.0f && (hidden || outside)) {
     for (uint32_t i = 0; i < f.instanceCount; ++i) {
       const glm::vec4 ball = worldBounds(*f.instances[i].mesh, plan.objectToWorld[i]);
-      if (ball.w > 0.0f && ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) solves[i] = 0;
+      if (!(ball.w > 0.0f)) continue;
+      if ((hidden && ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) ||
+          (outside && reflectionsOutsideRect(plan, x, ball)))
+        solves[i] = 0;
     }
   }
   // Never drawn in itself (the compaction and the reflected pass skip it).

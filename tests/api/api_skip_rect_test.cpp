@@ -1,7 +1,9 @@
 // SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT: the reflected scene is drawn only on
 // the mirror's screen rectangle, and the reflected triangles that cover no
-// pixel centre of it are dropped by the compaction. Seen to skip (fewer
-// reflected triangles in the indirect draws) and to leave the picture as it is.
+// pixel centre of it are dropped by the compaction; on a sphere mirror an
+// instance whose reflections all land outside it is not solved either. Seen
+// to skip (fewer reflected triangles in the indirect draws, fewer vertices
+// solved) and to leave the picture as it is.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -24,6 +26,7 @@ class SkipRectTest : public GpuTest {
  protected:
   struct Run {
     ReflectionFrame frame;
+    SpecularFrameStats stats{};
     uint64_t indexedTriangles = 0;  // the reflected scene's indexed draws, all instances
     uint64_t drawnTriangles = 0;    // those and the edge pass's pieces
   };
@@ -57,6 +60,7 @@ class SkipRectTest : public GpuTest {
     ReflectionRenderer r = reflection::createReflectionRenderer(ctx(), commandPool(), s, options);
     Run run;
     run.frame = reflection::renderReflectionFrame(ctx(), commandPool(), r, s.cameras.at(0));
+    run.stats = r.exact.lastStats;
     run.indexedTriangles = indexedTriangles(r, uint32_t(s.instances.size()));
     run.drawnTriangles = run.indexedTriangles + run.frame.solves.at(0).edges.extraTriangles;
     reflection::destroyReflectionRenderer(device(), r);
@@ -84,6 +88,10 @@ TEST_F(SkipRectTest, ReflectionsOffScreenAreNotDrawnAndThePictureStays) {
   ASSERT_GT(on.indexedTriangles, 0u);  // the objects around the mirror are still drawn
   EXPECT_LT(double(on.drawnTriangles), 0.5 * double(off.drawnTriangles))
       << on.drawnTriangles << " against " << off.drawnTriangles;
+  // Most of those objects' reflections are proved off screen before the
+  // solve (sphere_lens.h): they are not solved either.
+  EXPECT_LT(double(on.stats.solvedVertices), 0.5 * double(off.stats.solvedVertices))
+      << on.stats.solvedVertices << " against " << off.stats.solvedVertices;
   // The mirror is on screen and shows something.
   uint64_t mirrorPixels = 0;
   for (uint8_t m : on.frame.reflectorMask.values) mirrorPixels += m != 0;
