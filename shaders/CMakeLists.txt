@@ -31,6 +31,8 @@ specular_add_shaders(specular_shaders
   host/host_reflected_edges.vert
   host/host_reflected.frag
   host/host_composite.frag
+  host/host_distant_capture.frag
+  host/host_distant_env.frag
   host/host_shadow_depth.vert
 )
 target_link_libraries(specular_shaders INTERFACE specular_shader_shared)

@@ -429,6 +429,19 @@ typedef enum SpecularSkipRule {
    * neither solved nor drawn in it. The reflector's mesh must lie inside
    * those bounds. */
   SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT = 1u << 5,
+  /* On a sphere mirror seen from outside, an instance whose bounding sphere
+   * lies wholly beyond the distance from the mirror's centre O where an
+   * environment map from O shows it within a pixel of its exact reflection
+   * (the distance follows from that pixel error: f R^2 / (4 (|EO| - R)) for
+   * f pixels per radian of eye rays and mirror radius R) is not solved: it
+   * is drawn, with the reflected scene's shading seen from O, into the
+   * module's own cube map from O (faces of 2 f / (1 + (|EO| - R) / R)
+   * texels, 16 to 1024), which shows on the mirror's pixels where no exact
+   * reflection lies. The map is kept per frame slot and drawn again only when
+   * a distant instance, O, the lights or the host's shadow matrices changed
+   * (or verticesChanged is set); shadows that nearer moving objects cast on
+   * the distant ones are not followed. */
+  SPECULAR_SKIP_DISTANT_BY_ENVMAP = 1u << 6,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 

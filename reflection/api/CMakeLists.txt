@@ -8,6 +8,7 @@ add_library(specular_reflections
   api_objects.cpp
   api_pipelines.cpp
   cube_build.cpp
+  distant_envmap.cpp
   edge_pass.cpp
   frame_plan.cpp
   frame_record.cpp

@@ -16,6 +16,7 @@
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/api_state.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/own_shadows.h"
@@ -170,6 +171,7 @@ void destroyContextObjects(SpecularContext_T& c) {
   c.meshes.clear();
   destroyOwnShadowPass(device, c.gpu.allocationCallbacks, c.ownShadowPass);
   destroyEdgePipelines(device, c.edgePipelines);
+  destroyDistantPipelines(device, c.distantPipelines);
   destroyPipelines(device, c.pipelines);
   if (c.solverPass.analyticSetLayout) destroySolverPass(device, c.solverPass);
   const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;

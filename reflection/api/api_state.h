@@ -60,6 +60,20 @@ struct SolvedInputs {
   gpu_shared::SolverParams params{};          // eye, view scale, shape (flags cleared)
 };
 
+// A sphere reflector's environment map of its distant instances in one
+// frame slot (distant_envmap.h), captured again only when what it shows changed.
+struct DistantCapture {
+  gpu::Image cube;   // kReflectionFormat faces, sampled by the environment draw
+  gpu::Image depth;  // D32, one face, cleared for each face in turn
+  std::array<VkImageView, 6> faceViews{};
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;  // the cube
+  uint32_t faceSize = 0;
+  bool valid = false;         // the cube holds the capture of `key`
+  std::vector<uint8_t> key;   // every input of that capture, as bytes
+  uint32_t captures = 0;      // captures recorded so far (tests)
+};
+
 // What one reflector needs in one frame slot (grown, never shrunk).
 struct SlotReflector {
   gpu::Buffer local;      // vec4 per world vertex, the reflector's own space
@@ -73,6 +87,7 @@ struct SlotReflector {
   gpu::Buffer edgeDispatch;  // uvec4 per instance: VkDispatchIndirectCommand and the count
   gpu::Buffer edgeStats;     // SpecularEdgeStats of the last frame
   SolvedInputs solved;
+  DistantCapture distant;
 };
 
 // The module's own shadow maps in one slot (SpecularContextDesc::
@@ -148,6 +163,17 @@ struct EdgePipelines {
   const VkAllocationCallbacks* callbacks = nullptr;
 };
 
+// The distant instances' capture and environment draw (distant_envmap.h),
+// made when a frame first needs them.
+struct DistantPipelines {
+  VkDescriptorSetLayout cubeSet = VK_NULL_HANDLE;  // set 3 of the environment draw
+  VkPipelineLayout envLayout = VK_NULL_HANDLE;
+  VkPipeline capture = VK_NULL_HANDLE;
+  VkPipeline env = VK_NULL_HANDLE;
+  VkSampler sampler = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks = nullptr;
+};
+
 // SpecularContextDesc's edge settings with their defaults filled in.
 struct EdgeOptions {
   SpecularEdges mode = SPECULAR_EDGES_CLIP_AND_REFINE;
@@ -169,6 +195,7 @@ struct SpecularContext_T {
   spec::reflection::api::OwnShadowPass ownShadowPass;
   spec::reflection::api::EdgeOptions edges;
   spec::reflection::api::EdgePipelines edgePipelines;
+  spec::reflection::api::DistantPipelines distantPipelines;
   VkSampler pointSampler = VK_NULL_HANDLE;
   VkSampler shadowSampler = VK_NULL_HANDLE;  // comparison, linear
   spec::gpu::Image white;          // 1x1 base colour stand-in

@@ -11,6 +11,7 @@
 
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/host_instance.h"
@@ -323,6 +324,7 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     x.params = makeSolverParams(model, localView, c.solver, plan.worldVertices);
     prepareSolverPipeline(c.gpu.device, c.solverPass, x.params);
     x.solves = solvedInstances(c, plan, x);
+    planDistant(c, plan, x, worldView.pixelsPerRadian);
   }
 
   plan.lightCount = f.lightCount;

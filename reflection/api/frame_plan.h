@@ -47,6 +47,14 @@ struct PlannedReflector {
   // cover no pixel centre of it.
   VkRect2D screenRect{};
   bool cullTriangles = false;
+  // SPECULAR_SKIP_DISTANT_BY_ENVMAP (distant_envmap.h): per host instance, 1
+  // when it is shown by the environment map instead of solved; the map's
+  // face size and depth range, and whether this frame captures it again.
+  std::vector<uint8_t> envMapped;
+  bool anyEnvMapped = false;
+  uint32_t envFaceSize = 0;
+  glm::vec2 envDepthRange{0.0f};
+  bool recapture = false;
   uint32_t drawEntry = 0;  // its HostInstance
   VkDescriptorSet computeSet = VK_NULL_HANDLE;
   VkDescriptorSet drawSet = VK_NULL_HANDLE;

@@ -12,6 +12,7 @@
 #include "engine/gpu/rendering.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_plan.h"
 #include "reflection/api/temporal_reuse.h"
@@ -76,6 +77,8 @@ class Recorder {
       }
       for (const PlannedReflector& x : plan_.reflectors) {
         if (!x.onScreen) continue;
+        if (recordDistantCapture(cmd_, c_, plan_, uint32_t(&x - plan_.reflectors.data())))
+          recorded("distant capture");
         backFaces(x);
         recorded("back faces");
         reflectedScene(x);
@@ -361,6 +364,7 @@ class Recorder {
                                sizeof(VkDrawIndexedIndirectCommand));
     }
     if (!edges_.empty()) recordEdgeDraws(cmd_, c_, plan_, r, edges_[r], drawPush(x));
+    recordDistantEnvironment(cmd_, c_, plan_, r);  // under the exact reflections
     vkCmdEndRendering(cmd_);
   }
 
@@ -477,6 +481,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     FramePlan plan = planFrame(*context, desc);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
+    bindDistant(*context, plan);
     planTemporalReuse(*context, plan);
     const std::vector<EdgeSets> edges = bindEdges(*context, plan);
     Recorder(*context, plan, edges, commandBuffer).record();

@@ -7,6 +7,7 @@
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/own_shadows.h"
 #include "shared/host_api.h"
 #include "shared/host_edges.h"
@@ -183,7 +184,10 @@ void destroyFrameSlot(const gpu::Context& ctx, FrameSlot& slot) {
                             &slot.initialEdgeDispatch};
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
-  for (SlotReflector& r : slot.reflectors) destroyReflector(device, r);
+  for (SlotReflector& r : slot.reflectors) {
+    destroyReflector(device, r);
+    destroyDistantCapture(ctx, r.distant);
+  }
   destroyOwnShadowMaps(ctx, slot.ownShadows);
   if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, ctx.allocationCallbacks);
   slot = FrameSlot{};

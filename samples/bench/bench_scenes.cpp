@@ -55,7 +55,7 @@ glm::vec3 offScreenPosition(std::mt19937& random) {
 }
 
 glm::vec3 distantPosition(std::mt19937& random) {
-  std::uniform_real_distribution<float> distance(20.0f, 40.0f);
+  std::uniform_real_distribution<float> distance(45.0f, 90.0f);
   return distance(random) * randomDirection(random);
 }
 
@@ -102,7 +102,7 @@ scene::Scene makeScalingScene(uint64_t vertices, CloudLayout layout) {
   camera.target = layout == CloudLayout::OffScreenReflections ? glm::vec3(-2.1f, 0.3f, 0.0f) : glm::vec3(0.0f);
   camera.yfovDegrees = 45.0f;
   camera.znear = 0.1f;
-  camera.zfar = layout == CloudLayout::Distant ? 50.0f : 30.0f;
+  camera.zfar = layout == CloudLayout::Distant ? 100.0f : 30.0f;
   scene.cameras.push_back(camera);
   return scene;
 }

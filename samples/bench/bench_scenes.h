@@ -18,7 +18,10 @@ enum class CloudLayout {
   // mirror's right: their reflections land on the part off screen, outside
   // the mirror's screen rectangle.
   OffScreenReflections,
-  Distant,       // 90% 20 to 40 mirror radii away: reflections of a pixel or less
+  // 90% 45 to 90 mirror radii away: reflections of a pixel or less, and
+  // beyond the distance where an environment map from the mirror's centre
+  // shows them within a pixel at 512x512 (about 42 radii).
+  Distant,
 };
 const char* cloudLayoutName(CloudLayout layout);
 

@@ -338,6 +338,9 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
       {"outside reflector rect", &distant, "distant" + suffix,
        [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT; },
        "pass module reflected scene"},
+      {"distant by environment map", &distant, "distant" + suffix,
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_DISTANT_BY_ENVMAP; },
+       "pass module solve"},
   };
   for (const RuleCase& rule : rules) {
     if (o.progress) o.progress("rule: " + rule.name);

@@ -17,25 +17,11 @@ layout(location = 3) in vec3 inReflection;
 layout(location = 4) flat in uint inInstance;
 
 layout(push_constant) uniform Push { HostDrawPush push; };
-layout(std430, set = 1, binding = SPEC_HOST_DRAW_INSTANCES) readonly buffer Instances {
-  HostInstance instances[];
-};
-layout(std430, set = 1, binding = SPEC_HOST_DRAW_LIGHTS) readonly buffer Lights {
-  LightData lights[];
-};
-layout(std430, set = 1, binding = SPEC_HOST_DRAW_SHADOWS) readonly buffer Shadows {
-  LightShadow shadows[];
-};
-layout(std430, set = 1, binding = SPEC_HOST_DRAW_SHADOW_MATRICES) readonly buffer ShadowMatrices {
-  mat4 shadowMatrices[];
-};
-layout(set = 1, binding = SPEC_HOST_DRAW_SHADOW_MAP) uniform sampler2DArrayShadow shadowMap;
 layout(set = 1, binding = SPEC_HOST_DRAW_BACK_DEPTH) uniform sampler2D backDepth;
-layout(set = 2, binding = SPEC_HOST_DRAW_BASE_COLOR) uniform sampler2D baseColorTexture;
 
 layout(location = 0) out vec4 outRadiance;
 
-#include "shadow_lookup.glsl"
+#include "host_shade.glsl"
 
 void main() {
   vec4 clipP = push.viewProjection * vec4(inReflection, 1.0);
@@ -43,8 +29,6 @@ void main() {
   if (depthP > texelFetch(backDepth, ivec2(gl_FragCoord.xy), 0).r + SPEC_BACKFACE_DEPTH_SLACK)
     discard;
 
-  HostInstance instance = instances[inInstance];
-  vec3 baseColor = instance.baseColor.rgb * texture(baseColorTexture, inUv).rgb;
   // V touching the mirror is its own reflection (|PV| = 0, the solver's
   // touching case): V -> P then has no direction float can resolve, and
   // normalize(0) is NaN or, on some drivers, huge (a triangle with its
@@ -58,12 +42,5 @@ void main() {
   vec3 n = normalize(inNormal);
   if (dot(n, towardsMirror) < 0.0) n = -n;
 
-  vec3 radiance = instance.emissive.rgb;
-  for (uint i = 0u; i < push.lightCount; ++i) {
-    vec3 direct = shadeLight(lights[i], inVertex, n, towardsMirror, baseColor, instance.metallic,
-                             instance.roughness);
-    if (any(greaterThan(direct, vec3(0.0)))) direct *= shadowVisibility(i, inVertex, n);
-    radiance += direct;
-  }
-  outRadiance = vec4(radiance, 1.0);
+  outRadiance = vec4(shadeHostPoint(inInstance, inVertex, n, inUv, towardsMirror), 1.0);
 }

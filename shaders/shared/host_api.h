@@ -52,6 +52,17 @@ struct HostDrawPush {
   uint unused1;
 };
 
+// Push constant of the distant instances' environment-map draw (112 bytes:
+// viewProjection and instance where HostDrawPush has them, for
+// host_reflector.vert).
+struct HostDistantPush {
+  mat4 viewProjection;
+  vec3 eye;              // E, world
+  uint instance;         // the reflector's HostInstance
+  vec4 sphere;           // the mirror sphere, world: centre, radius
+  vec4 unused0;
+};
+
 // Push constant of the per-instance compute passes (112 bytes).
 struct HostComputePush {
   mat4 objectToLocal;   // instance object space -> the reflector's own space (results to

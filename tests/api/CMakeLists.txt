@@ -13,6 +13,7 @@ specular_add_test(specular_api_tests
     api_requirements_test.cpp
     api_skip_rules_test.cpp
     api_skip_rect_test.cpp
+    api_skip_distant_test.cpp
     api_test_host.cpp
     api_temporal_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/passes/passes_scenes.cpp

@@ -99,12 +99,13 @@ TEST_F(SkipRectTest, ReflectionsOffScreenAreNotDrawnAndThePictureStays) {
   expectSamePicture(on, off);
 }
 
-// Objects 20 to 40 mirror radii away reflect to a pixel or less: most of
-// their reflected triangles fall between pixel centres.
+// Objects 45 to 90 mirror radii away reflect to a pixel or less: most of
+// their reflected triangles fall between pixel centres (solved, here: the
+// environment map's rule, which would take them, is off in both).
 TEST_F(SkipRectTest, SubPixelReflectedTrianglesAreNotDrawnAndThePictureStays) {
   const scene::Scene s = bench::makeScalingScene(20000, bench::CloudLayout::Distant);
-  const Run on = render(s, 0);
-  const Run off = render(s, SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT);
+  const Run on = render(s, SPECULAR_SKIP_DISTANT_BY_ENVMAP);
+  const Run off = render(s, SPECULAR_SKIP_DISTANT_BY_ENVMAP | SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT);
   ASSERT_GT(on.indexedTriangles, 0u);
   EXPECT_LT(double(on.drawnTriangles), 0.5 * double(off.drawnTriangles))
       << on.drawnTriangles << " against " << off.drawnTriangles;
@@ -114,8 +115,9 @@ TEST_F(SkipRectTest, SubPixelReflectedTrianglesAreNotDrawnAndThePictureStays) {
 // The paper's edges: the same in the compaction without the edge pass.
 TEST_F(SkipRectTest, WithThePapersEdgesTheCompactionCullsToo) {
   const scene::Scene s = bench::makeScalingScene(20000, bench::CloudLayout::Distant);
-  const Run on = render(s, 0, SPECULAR_EDGES_VERTICES);
-  const Run off = render(s, SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT, SPECULAR_EDGES_VERTICES);
+  const Run on = render(s, SPECULAR_SKIP_DISTANT_BY_ENVMAP, SPECULAR_EDGES_VERTICES);
+  const Run off = render(s, SPECULAR_SKIP_DISTANT_BY_ENVMAP | SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT,
+                         SPECULAR_EDGES_VERTICES);
   ASSERT_GT(on.indexedTriangles, 0u);
   EXPECT_LT(double(on.drawnTriangles), 0.5 * double(off.drawnTriangles))
       << on.drawnTriangles << " against " << off.drawnTriangles;
