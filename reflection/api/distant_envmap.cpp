@@ -31,17 +31,6 @@ constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr VkFormat kCaptureDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr uint32_t kMinFaceSize = 16, kMaxFaceSize = 1024;
 
-// The world bounding sphere of an instance (w 0: unknown), as frame_plan.cpp's.
-glm::vec4 instanceBall(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld) {
-  const SpecularMeshDesc& d = mesh.desc;
-  const glm::vec3 c(d.boundsCenter[0], d.boundsCenter[1], d.boundsCenter[2]);
-  if (!(d.boundsRadius > 0.0f) || !std::isfinite(d.boundsRadius) || !std::isfinite(c.x + c.y + c.z))
-    return glm::vec4(0.0f);
-  const glm::mat3 m(objectToWorld);
-  const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
-  return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
-}
-
 template <typename T>
 void append(std::vector<uint8_t>& key, const T& value) {
   const auto* bytes = reinterpret_cast<const uint8_t*>(&value);
@@ -62,7 +51,13 @@ std::vector<uint8_t> captureKey(const FramePlan& plan, const PlannedReflector& x
     append(key, i);
     append(key, f.instances[i].mesh);
     append(key, plan.objectToWorld[i]);
-    append(key, f.instances[i].material);
+    const SpecularMaterial& m = f.instances[i].material;  // field by field: it has padding
+    append(key, m.baseColor);
+    append(key, m.emissive);
+    append(key, m.metallic);
+    append(key, m.roughness);
+    append(key, m.baseColorView);
+    append(key, m.baseColorSampler);
   }
   for (uint32_t i = 0; i < f.lightCount; ++i) append(key, f.lights[i]);
   append(key, f.shadows.depthArrayView);
@@ -208,7 +203,7 @@ void planDistant(const SpecularContext_T& c, const FramePlan& plan, PlannedRefle
   float nearest = std::numeric_limits<float>::infinity(), farthest = 0.0f;
   for (uint32_t i = 0; i < f.instanceCount; ++i) {
     if (!x.solves[i]) continue;
-    const glm::vec4 ball = instanceBall(*f.instances[i].mesh, plan.objectToWorld[i]);
+    const glm::vec4 ball = worldBounds(*f.instances[i].mesh, plan.objectToWorld[i]);
     const float distance = glm::length(glm::vec3(ball) - o);
     if (!(ball.w > 0.0f) || !(distance - ball.w >= budget.switchDistance)) continue;
     x.envMapped[i] = 1;

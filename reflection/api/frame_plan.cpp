@@ -102,16 +102,6 @@ const SpecularMesh_T& liveMesh(const SpecularContext_T& c, SpecularMesh mesh, co
   return *mesh;
 }
 
-// The world bounding sphere of an instance (w 0: unknown).
-glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld) {
-  const SpecularMeshDesc& d = mesh.desc;
-  const glm::vec3 c(d.boundsCenter[0], d.boundsCenter[1], d.boundsCenter[2]);
-  if (!(d.boundsRadius > 0.0f) || !std::isfinite(d.boundsRadius) || !std::isfinite(c.x + c.y + c.z))
-    return glm::vec4(0.0f);
-  const glm::mat3 m(objectToWorld);
-  const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
-  return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
-}
 
 // The rectangle of the target a ball (world centre, radius w) projects into,
 // within the extent: the projections of the corners of the cube about the
@@ -349,6 +339,16 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     }
   }
   return plan;
+}
+
+glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld) {
+  const SpecularMeshDesc& d = mesh.desc;
+  const glm::vec3 c(d.boundsCenter[0], d.boundsCenter[1], d.boundsCenter[2]);
+  if (!(d.boundsRadius > 0.0f) || !std::isfinite(d.boundsRadius) || !std::isfinite(c.x + c.y + c.z))
+    return glm::vec4(0.0f);
+  const glm::mat3 m(objectToWorld);
+  const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
+  return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
 }
 
 glm::vec4 rectCorners(const VkRect2D& rect) {

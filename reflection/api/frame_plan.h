@@ -95,6 +95,10 @@ struct FramePlan {
   }
 };
 
+// The world bounding sphere of an instance of `mesh` (SpecularMeshDesc's
+// bounds; w 0 when it gives none).
+glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld);
+
 // x0, y0, x1, y1 of `rect`, for the shaders' culling rectangles.
 glm::vec4 rectCorners(const VkRect2D& rect);
 

@@ -26,7 +26,8 @@ add_executable(specular_api_timing api_frame_timing.cpp)
 target_link_libraries(specular_api_timing PRIVATE specular_render_host specular_scene specular_gpu)
 target_include_directories(specular_api_timing PRIVATE ${PROJECT_SOURCE_DIR})
 
-# build/bin/specular_rect_rule_timing: SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT on
-# and off, and exact / none, on the scaling scenes where it has work to skip.
-add_executable(specular_rect_rule_timing rect_rule_timing.cpp)
-target_link_libraries(specular_rect_rule_timing PRIVATE specular_bench_suite)
+# build/bin/specular_skip_rules_timing: SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT
+# and SPECULAR_SKIP_DISTANT_BY_ENVMAP on and off, and exact / none, on the
+# scaling scenes where they have work to skip.
+add_executable(specular_skip_rules_timing skip_rules_timing.cpp)
+target_link_libraries(specular_skip_rules_timing PRIVATE specular_bench_suite)
