@@ -33,6 +33,7 @@ specular_add_shaders(specular_shaders
   host/host_composite.frag
   host/host_distant_capture.frag
   host/host_distant_env.frag
+  host/host_distant_env.vert
   host/host_shadow_depth.vert
 )
 target_link_libraries(specular_shaders INTERFACE specular_shader_shared)

@@ -418,10 +418,11 @@ typedef enum SpecularSkipRule {
   /* Solver pipelines are compiled when a frame first needs their variant
    * (solver, reflector kind, mirror side), not all at context creation. */
   SPECULAR_SKIP_UNUSED_SOLVER_PIPELINES = 1u << 2,
-  /* The reflected scene is drawn only on the rectangle of the target that
-   * holds the reflector (its mesh's bounds, SpecularMeshDesc::boundsCenter
-   * and boundsRadius, projected; without them an analytic shape's bounds
-   * grown by 2%, a mesh shape's own), as a scissor, and a reflected triangle
+  /* The reflector's passes (back faces, reflected scene, composite) render
+   * only the rectangle of the target that holds the reflector (its mesh's
+   * bounds, SpecularMeshDesc::boundsCenter and boundsRadius, projected;
+   * without them an analytic shape's bounds grown by 2%, a mesh shape's
+   * own), and a reflected triangle
    * that covers no pixel centre of it (its reflection beside the rectangle or
    * off screen, degenerate, or smaller than a pixel between centres) is not
    * drawn; on a sphere mirror seen from outside, an instance whose bounding

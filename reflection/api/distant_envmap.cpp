@@ -16,6 +16,7 @@
 #include "engine/gpu/shader_module.h"
 #include "host_distant_capture_frag.spv.h"
 #include "host_distant_env_frag.spv.h"
+#include "host_distant_env_vert.spv.h"
 #include "host_reflector_vert.spv.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
@@ -113,8 +114,6 @@ void ensurePipelines(SpecularContext_T& c) {
   if (!d.envLayout) {
     const VkDescriptorSetLayout sets[] = {c.pipelines.meshSet, c.pipelines.drawSet, c.pipelines.textureSet,
                                           d.cubeSet};
-    static_assert(sizeof(gpu_shared::HostDistantPush) == sizeof(gpu_shared::HostDrawPush),
-                  "host_reflector.vert reads either");
     const VkPushConstantRange push{kGraphics, 0, sizeof(gpu_shared::HostDistantPush)};
     d.envLayout = gpu::createPipelineLayout(device, sets, {&push, 1}, cb);
   }
@@ -131,7 +130,12 @@ void ensurePipelines(SpecularContext_T& c) {
   gpu::GraphicsPipelineDesc desc = reflectedSceneState(c.desc.pipelineCache, c.depthStencilFormat);
   desc.depthCompare = VK_COMPARE_OP_LESS_OR_EQUAL;
   desc.depthWrite = false;
-  d.env = graphicsPipeline(c, d.envLayout, spv_host_reflector_vert, spv_host_distant_env_frag, desc);
+  // One side of the mirror's mesh is enough (the module's back-face pass
+  // culls front faces by this winding; should a host's differ, the other
+  // side finds the same front point).
+  desc.cullMode = VK_CULL_MODE_BACK_BIT;
+  desc.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  d.env = graphicsPipeline(c, d.envLayout, spv_host_distant_env_vert, spv_host_distant_env_frag, desc);
 }
 
 // The slot's cube of `faceSize` texels, with its face views, depth and set.

@@ -130,6 +130,8 @@ VkRect2D screenRectOfBall(const glm::mat4& view, const glm::mat4& projection, Vk
   VkRect2D rect;
   rect.offset = {int32_t(x0.x), int32_t(x0.y)};
   rect.extent = {uint32_t(std::max(0.0f, x1.x - x0.x)), uint32_t(std::max(0.0f, x1.y - x0.y))};
+  // Wholly off screen (the frustum test is looser): a pixel, where it has none.
+  if (rect.extent.width == 0 || rect.extent.height == 0) return {{0, 0}, {1, 1}};
   return rect;
 }
 

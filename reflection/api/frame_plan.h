@@ -42,9 +42,10 @@ struct PlannedReflector {
   float depthScale = 1.0f;
   // The rectangle of the target that holds the reflector's pixels: its bounds
   // projected, within the extent (the whole extent with
-  // SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT off). The reflected scene's scissor;
-  // with cullTriangles the compaction drops the reflected triangles that
-  // cover no pixel centre of it.
+  // SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT off; never empty). The render area
+  // of its back-face, reflected-scene and composite passes; with
+  // cullTriangles the compaction drops the reflected triangles that cover no
+  // pixel centre of it.
   VkRect2D screenRect{};
   bool cullTriangles = false;
   // SPECULAR_SKIP_DISTANT_BY_ENVMAP (distant_envmap.h): per host instance, 1

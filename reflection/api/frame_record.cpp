@@ -39,10 +39,14 @@ VkClearValue depthClear() {
   return clear;
 }
 
-void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo* color,
-                    const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
+// Rendering over `area` of the target (the reflector's screen rectangle: its
+// pixels lie there, and what the passes leave outside is never read), the
+// viewport the whole extent.
+void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRect2D& area,
+                    const VkRenderingAttachmentInfo* color, const VkRenderingAttachmentInfo* depth,
+                    const VkRenderingAttachmentInfo* stencil) {
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent};
+  rendering.renderArea = area;
   rendering.layerCount = 1;
   rendering.colorAttachmentCount = color ? 1 : 0;
   rendering.pColorAttachments = color;
@@ -50,6 +54,7 @@ void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAtt
   rendering.pStencilAttachment = stencil;
   vkCmdBeginRendering(cmd, &rendering);
   gpu::setViewportAndScissor(cmd, extent);
+  vkCmdSetScissor(cmd, 0, 1, &area);
 }
 
 class Recorder {
@@ -311,7 +316,7 @@ class Recorder {
                       gpu::image_use::DepthStencilAttachment.access);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.backDepth.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
-    beginRendering(cmd_, f_.extent, nullptr, &depth, nullptr);
+    beginRendering(cmd_, f_.extent, x.screenRect, nullptr, &depth, nullptr);
     if (x.host->mesh->desc.closed) {
       vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.backFaces[0]);
       bindDrawSets(x, x.meshSet, x.textureSet);
@@ -344,10 +349,8 @@ class Recorder {
         slot_.reflection.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
-    beginRendering(cmd_, f_.extent, &color, &depth, &depth);
+    beginRendering(cmd_, f_.extent, x.screenRect, &color, &depth, &depth);
 
-    // Nothing of this reflector lands outside its rectangle (frame_plan.h).
-    vkCmdSetScissor(cmd_, 0, 1, &x.screenRect);
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     bindDrawSets(x, x.meshSet, x.textureSet);
     const bool fromIds = c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
@@ -395,7 +398,7 @@ class Recorder {
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
     const VkRenderingAttachmentInfo stencil =
         gpu::renderingAttachment(slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
-    beginRendering(cmd_, f_.extent, &color, &depth, &stencil);
+    beginRendering(cmd_, f_.extent, x.screenRect, &color, &depth, &stencil);
     // The frontmost depth first, then the reflection added only there, once a
     // pixel (see createPipelines): a farther face drawn before a nearer one
     // must not add the reflection a second time.

@@ -78,10 +78,12 @@ void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayo
   for (Variant& v : variants) reflection::destroyReflectionRenderer(ctx.device, v.renderer);
   Variant& none = variants[0];
   Variant& exact = variants[1];
-  std::printf("%s %llu: frame none %.1f ms, exact %.1f ms (exact / none %.3f), solve %.1f ms, reflected scene %.1f ms\n",
+  std::printf("%s %llu: frame none %.1f ms, exact %.1f ms (exact / none %.3f); exact's passes: forward %.1f, solve "
+              "%.1f, compact %.1f, back faces %.1f, reflected scene %.1f, composite %.1f, readback %.1f ms\n",
               bench::cloudLayoutName(layout), (unsigned long long)vertices, none.median("frame"),
-              exact.median("frame"), exact.median("frame") / none.median("frame"), exact.median("module solve"),
-              exact.median("module reflected scene"));
+              exact.median("frame"), exact.median("frame") / none.median("frame"), exact.median("forward"),
+              exact.median("module solve"), exact.median("module compact"), exact.median("module back faces"),
+              exact.median("module reflected scene"), exact.median("module composite"), exact.median("readback"));
   for (size_t k = 0; k < std::size(kRules); ++k) {
     Variant& off = variants[2 + k];
     const image::CompareResult diff = image::compareImages(exact.first.image, off.first.image);

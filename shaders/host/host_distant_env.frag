@@ -3,10 +3,9 @@
 // The distant instances' environment map (reflection/api/distant_envmap.h)
 // on the reflector's pixels that no exact reflection covered: on the mirror
 // sphere's front point along the eye ray through the fragment (its own mesh
-// drawn by host_reflector.vert, push.instance its entry), the eye ray
-// reflected about the sphere's normal looks the cube up. Written at depth 1,
-// the cleared depth, with a less-or-equal test, so an exact reflection drawn
-// before keeps its pixel; a back face finds the same front point.
+// drawn at depth 1 by host_distant_env.vert, front faces only), the eye ray
+// reflected about the sphere's normal looks the cube up. A face of the other
+// side would find the same front point.
 #include "shared/host_api.h"
 
 layout(location = 0) in vec3 inWorld;
@@ -24,6 +23,5 @@ void main() {
   // A mesh pixel just beyond the sphere's outline takes its outline point.
   float t = -b - sqrt(max(b * b - c, 0.0));
   vec3 n = normalize(push.eye + t * view - push.sphere.xyz);
-  gl_FragDepth = 1.0;
   outRadiance = vec4(texture(distant, reflect(view, n)).rgb, 1.0);
 }

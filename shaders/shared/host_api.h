@@ -52,9 +52,8 @@ struct HostDrawPush {
   uint unused1;
 };
 
-// Push constant of the distant instances' environment-map draw (112 bytes:
-// viewProjection and instance where HostDrawPush has them, for
-// host_reflector.vert).
+// Push constant of the distant instances' environment-map draw
+// (host_distant_env.*, 112 bytes).
 struct HostDistantPush {
   mat4 viewProjection;
   vec3 eye;              // E, world
