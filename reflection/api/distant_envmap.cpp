@@ -192,7 +192,9 @@ DistantBudget distantBudget(const glm::vec4& sphere, const glm::vec3& eye, float
   // 1% to spare for e ~ sin e and float rounding.
   budget.switchDistance = 1.01f * pixelsPerRadian * radius * radius / (4.0f * tolerancePixels * nearest);
   const float texels = 2.0f * pixelsPerRadian / (1.0f + nearest / radius);
-  budget.faceSize = std::clamp(uint32_t(std::ceil(texels / 8.0f)) * 8u, kMinFaceSize, kMaxFaceSize);
+  // Clamped as a float first: a host's projection can make f anything.
+  budget.faceSize = std::clamp(uint32_t(std::ceil(std::min(texels, float(kMaxFaceSize)) / 8.0f)) * 8u,
+                               kMinFaceSize, kMaxFaceSize);
   return budget;
 }
 
