@@ -430,6 +430,31 @@ typedef enum SpecularSkipRule {
    * visibility test would fail at every point of the mirror, so no status
    * changes (with the rule its iterations read 0). */
   SPECULAR_SKIP_NO_REFLECTION_EARLY = 1u << 3,
+  /* The reflector's passes (back faces, reflected scene, composite) render
+   * only the rectangle of the target that holds the reflector (its mesh's
+   * bounds, SpecularMeshDesc::boundsCenter and boundsRadius, projected;
+   * without them an analytic shape's bounds grown by 2%, a mesh shape's
+   * own), and a reflected triangle
+   * that covers no pixel centre of it (its reflection beside the rectangle or
+   * off screen, degenerate, or smaller than a pixel between centres) is not
+   * drawn; on a sphere mirror seen from outside, an instance whose bounding
+   * sphere's reflections can all be proved to land outside the rectangle is
+   * neither solved nor drawn in it. The reflector's mesh must lie inside
+   * those bounds. */
+  SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT = 1u << 5,
+  /* On a sphere mirror seen from outside, an instance whose bounding sphere
+   * lies wholly beyond the distance from the mirror's centre O where an
+   * environment map from O shows it within a pixel of its exact reflection
+   * (the distance follows from that pixel error: f R^2 / (4 (|EO| - R)) for
+   * f pixels per radian of eye rays and mirror radius R) is not solved: it
+   * is drawn, with the reflected scene's shading seen from O, into the
+   * module's own cube map from O (faces of 2 f / (1 + (|EO| - R) / R)
+   * texels, 16 to 1024), which shows on the mirror's pixels where no exact
+   * reflection lies. The map is kept per frame slot and drawn again only when
+   * a distant instance, O, the lights or the host's shadow matrices changed
+   * (or verticesChanged is set); shadows that nearer moving objects cast on
+   * the distant ones are not followed. */
+  SPECULAR_SKIP_DISTANT_BY_ENVMAP = 1u << 6,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 
@@ -758,7 +783,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
  * is 32 bytes times the frame's world-vertex count, and nothing when
  * that reflector was off screen (`bytesWritten` 0). Vertices a skipping rule
  * left unsolved (SpecularSkipRule: the reflector's own, an instance it cannot
- * show) read as no reflection: every 32-bit word of their result is
+ * show or shows only off its screen rectangle) read as no reflection: every 32-bit word of their result is
  * SPEC_SOLVER_NO_REFLECTION (2). For tests and tools. */
 SpecularResult specularCmdCopySolverResults(SpecularContext context, VkCommandBuffer commandBuffer,
                                             uint32_t frameSlot, uint32_t reflectorIndex,

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <functional>
 #include <set>
+#include <limits>
 #include <string>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -13,11 +14,13 @@
 #include "engine/base/run_concurrently.h"
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/host_instance.h"
 #include "engine/base/error.h"
 #include "reflection/shape/ellipsoid_transform.h"
+#include "reflection/shape/sphere_lens.h"
 #include "reflection/shape/sphere_shadow.h"
 #include "reflection/solver/reflector_model.h"
 #include "shared/render_types.h"
@@ -118,30 +121,89 @@ const SpecularMesh_T& liveMesh(const SpecularContext_T& c, SpecularMesh mesh, co
   return *mesh;
 }
 
-// The world bounding sphere of an instance (w 0: unknown).
-glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld) {
-  const SpecularMeshDesc& d = mesh.desc;
-  const glm::vec3 c(d.boundsCenter[0], d.boundsCenter[1], d.boundsCenter[2]);
-  if (!(d.boundsRadius > 0.0f) || !std::isfinite(d.boundsRadius) || !std::isfinite(c.x + c.y + c.z))
-    return glm::vec4(0.0f);
-  const glm::mat3 m(objectToWorld);
-  const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
-  return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
+
+// The rectangle of the target a ball (world centre, radius w) projects into,
+// within the extent: the projections of the corners of the cube about the
+// ball aligned with the view's axes bound it, as long as the cube lies in
+// front of the eye (else the whole extent). One pixel to spare on each side.
+VkRect2D screenRectOfBall(const glm::mat4& view, const glm::mat4& projection, VkExtent2D extent,
+                          const glm::vec4& ball) {
+  const VkRect2D whole{{0, 0}, extent};
+  const glm::vec3 center(view * glm::vec4(glm::vec3(ball), 1.0f));
+  const float radius = ball.w;
+  if (!(-center.z - radius > 1e-6f * std::max(1.0f, radius))) return whole;
+  glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 offset((corner & 1) ? radius : -radius, (corner & 2) ? radius : -radius,
+                           (corner & 4) ? radius : -radius);
+    const glm::vec4 clip = projection * glm::vec4(center + offset, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  const glm::vec2 size(float(extent.width), float(extent.height));
+  lo = glm::floor((lo * 0.5f + 0.5f) * size) - 1.0f;
+  hi = glm::ceil((hi * 0.5f + 0.5f) * size) + 1.0f;
+  if (!std::isfinite(lo.x + lo.y + hi.x + hi.y)) return whole;
+  const glm::vec2 x0 = glm::clamp(lo, glm::vec2(0.0f), size), x1 = glm::clamp(hi, glm::vec2(0.0f), size);
+  VkRect2D rect;
+  rect.offset = {int32_t(x0.x), int32_t(x0.y)};
+  rect.extent = {uint32_t(std::max(0.0f, x1.x - x0.x)), uint32_t(std::max(0.0f, x1.y - x0.y))};
+  // Wholly off screen (the frustum test is looser): a pixel, where it has none.
+  if (rect.extent.width == 0 || rect.extent.height == 0) return {{0, 0}, {1, 1}};
+  return rect;
 }
+
+// How much an analytic reflector's own mesh, when its bounds are not given,
+// may stand out of the shape (a tessellation whose faces are tangent to it).
+constexpr float kAnalyticMeshSlack = 0.02f;
 
 // Radians to spare in the hidden-instance test, for float rounding in the
 // solver's own facing tests near the caps' rims.
 constexpr float kHiddenMargin = 1e-3f;
+
+// The planes, in world space, whose positive sides hold what projects into
+// `rect` (for points in front of the eye): pixel x >= x0 is
+// (row 0 - x0 row 3) . X >= 0 with worldToPixels' rows, and so on.
+std::array<glm::vec4, 4> rectPlanes(const glm::mat4& worldToPixels, const VkRect2D& rect) {
+  const glm::mat4 rows = glm::transpose(worldToPixels);
+  const glm::vec4 corners = rectCorners(rect);
+  return {rows[0] - corners.x * rows[3], corners.z * rows[3] - rows[0], rows[1] - corners.y * rows[3],
+          corners.w * rows[3] - rows[1]};
+}
+
+// True when every reflection of the ball in the convex sphere mirror x lands
+// outside its screen rectangle: the lens of the sphere that can hold them
+// (sphere_lens.h) lies beyond one of the rectangle's edges. The sphere must
+// lie in front of the eye, where those edges are planes through it.
+bool reflectionsOutsideRect(const FramePlan& plan, const PlannedReflector& x, const glm::vec4& ball) {
+  const glm::mat4 toPixels = plan.worldToPixels();
+  const glm::vec4 w = glm::transpose(toPixels)[3];
+  if (!(glm::dot(glm::vec3(w), glm::vec3(x.convexSphere)) + w.w > x.convexSphere.w * glm::length(glm::vec3(w))))
+    return false;
+  // What it cannot show at all is SPECULAR_SKIP_HIDDEN_INSTANCES' to skip.
+  if (ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) return false;
+  const std::optional<ReflectionLens> lens = reflectionLensOfBall(x.convexSphere, plan.eye, ball, kHiddenMargin);
+  if (!lens) return false;
+  for (const glm::vec4& plane : rectPlanes(toPixels, x.screenRect))
+    if (lensMaximum(*lens, plane) < 0.0f) return true;
+  return false;
+}
 
 // Which instances a reflector solves and draws: all but what the skipping
 // rules prove it cannot show.
 std::vector<uint8_t> solvedInstances(const SpecularContext_T& c, const FramePlan& plan, const PlannedReflector& x) {
   const SpecularFrameDesc& f = *plan.frame;
   std::vector<uint8_t> solves(f.instanceCount, 1);
-  if (x.convexSphere.w > 0.0f && !(c.desc.disabledSkipRules & SPECULAR_SKIP_HIDDEN_INSTANCES)) {
+  const bool hidden = !(c.desc.disabledSkipRules & SPECULAR_SKIP_HIDDEN_INSTANCES);
+  const bool outside = !(c.desc.disabledSkipRules & SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT);
+  if (x.convexSphere.w > 0.0f && (hidden || outside)) {
     for (uint32_t i = 0; i < f.instanceCount; ++i) {
       const glm::vec4 ball = worldBounds(*f.instances[i].mesh, plan.objectToWorld[i]);
-      if (ball.w > 0.0f && ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) solves[i] = 0;
+      if (!(ball.w > 0.0f)) continue;
+      if ((hidden && ballHiddenFromSphere(x.convexSphere, plan.eye, ball, kHiddenMargin)) ||
+          (outside && reflectionsOutsideRect(plan, x, ball)))
+        solves[i] = 0;
     }
   }
   // Never drawn in itself (the compaction and the reflected pass skip it).
@@ -258,10 +320,21 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     x.depthScale = std::max(radius, 1e-6f);
     x.onScreen = plan.worldVertices > 0 && sphereOnScreen(plan.viewProjection, center, radius);
     if (!x.onScreen) continue;
+    x.screenRect = {{0, 0}, f.extent};
+    if (!(c.desc.disabledSkipRules & SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT)) {
+      // The pixels the reflector covers: its mesh's, inside the mesh's bounds
+      // when the host gives them, else inside the shape's.
+      glm::vec4 bounds = worldBounds(mesh, objectToWorld);
+      if (!(bounds.w > 0.0f))
+        bounds = glm::vec4(center, radius * (x.cubeMap ? 1.0f : 1.0f + kAnalyticMeshSlack));
+      x.screenRect = screenRectOfBall(view, projection, f.extent, bounds);
+      x.cullTriangles = true;
+    }
     const SolverView localView{glm::vec3(x.worldToLocal * glm::vec4(plan.eye, 1.0f)),
                                worldView.pixelsPerRadian};
     x.params = makeSolverParams(model, localView, c.solver, plan.worldVertices);
     x.solves = solvedInstances(c, plan, x);
+    planDistant(c, plan, x, worldView.pixelsPerRadian);
   }
 
   plan.lightCount = f.lightCount;
@@ -287,6 +360,33 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
   }
   preparePipelines(c, plan);
   return plan;
+}
+
+glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld) {
+  const SpecularMeshDesc& d = mesh.desc;
+  const glm::vec3 c(d.boundsCenter[0], d.boundsCenter[1], d.boundsCenter[2]);
+  if (!(d.boundsRadius > 0.0f) || !std::isfinite(d.boundsRadius) || !std::isfinite(c.x + c.y + c.z))
+    return glm::vec4(0.0f);
+  const glm::mat3 m(objectToWorld);
+  const float stretch = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2])});
+  return glm::vec4(glm::vec3(objectToWorld * glm::vec4(c, 1.0f)), d.boundsRadius * stretch);
+}
+
+glm::vec4 rectCorners(const VkRect2D& rect) {
+  const glm::vec2 origin(float(rect.offset.x), float(rect.offset.y));
+  return glm::vec4(origin, origin + glm::vec2(float(rect.extent.width), float(rect.extent.height)));
+}
+
+glm::mat4 FramePlan::worldToPixels() const {
+  // Clip x, y in [-w, w] to framebuffer pixels: (x / w * 0.5 + 0.5) * size.
+  const glm::vec2 half = 0.5f * glm::vec2(float(frame->extent.width), float(frame->extent.height));
+  glm::mat4 viewport(1.0f);
+  viewport[0][0] = half.x;
+  viewport[1][1] = half.y;
+  viewport[3][0] = half.x;
+  viewport[3][1] = half.y;
+  // Rows 0 and 1 of the product are x, y in pixels times w; row 3 is clip w.
+  return viewport * viewProjection;
 }
 
 namespace {

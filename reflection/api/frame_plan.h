@@ -40,6 +40,22 @@ struct PlannedReflector {
   bool reuseSolution = false;
   bool trackMotion = false;
   float depthScale = 1.0f;
+  // The rectangle of the target that holds the reflector's pixels: its bounds
+  // projected, within the extent (the whole extent with
+  // SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT off; never empty). The render area
+  // of its back-face, reflected-scene and composite passes; with
+  // cullTriangles the compaction drops the reflected triangles that cover no
+  // pixel centre of it.
+  VkRect2D screenRect{};
+  bool cullTriangles = false;
+  // SPECULAR_SKIP_DISTANT_BY_ENVMAP (distant_envmap.h): per host instance, 1
+  // when it is shown by the environment map instead of solved; the map's
+  // face size and depth range, and whether this frame captures it again.
+  std::vector<uint8_t> envMapped;
+  bool anyEnvMapped = false;
+  uint32_t envFaceSize = 0;
+  glm::vec2 envDepthRange{0.0f};
+  bool recapture = false;
   uint32_t drawEntry = 0;  // its HostInstance
   VkDescriptorSet computeSet = VK_NULL_HANDLE;
   VkDescriptorSet drawSet = VK_NULL_HANDLE;
@@ -71,11 +87,21 @@ struct FramePlan {
   uint32_t lightCount = 0;
   std::optional<OwnShadowFrame> ownShadows;  // the module's own shadow maps this frame
 
+  // World to framebuffer pixels (x / w, y / w), w > 0 in front of the eye.
+  glm::mat4 worldToPixels() const;
+
   // One past host instance `instance`'s last world vertex.
   uint32_t vertexEnd(uint32_t instance) const {
     return instance + 1 < firstVertex.size() ? firstVertex[instance + 1] : worldVertices;
   }
 };
+
+// The world bounding sphere of an instance of `mesh` (SpecularMeshDesc's
+// bounds; w 0 when it gives none).
+glm::vec4 worldBounds(const SpecularMesh_T& mesh, const glm::mat4& objectToWorld);
+
+// x0, y0, x1, y1 of `rect`, for the shaders' culling rectangles.
+glm::vec4 rectCorners(const VkRect2D& rect);
 
 // Throws ApiError (INVALID_ARGUMENT and the field) for a bad description.
 FramePlan planFrame(SpecularContext_T& context, const SpecularFrameDesc& frame);

@@ -12,6 +12,7 @@
 #include "engine/gpu/rendering.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_plan.h"
 #include "reflection/api/temporal_reuse.h"
@@ -38,10 +39,14 @@ VkClearValue depthClear() {
   return clear;
 }
 
-void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAttachmentInfo* color,
-                    const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
+// Rendering over `area` of the target (the reflector's screen rectangle: its
+// pixels lie there, and what the passes leave outside is never read), the
+// viewport the whole extent.
+void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRect2D& area,
+                    const VkRenderingAttachmentInfo* color, const VkRenderingAttachmentInfo* depth,
+                    const VkRenderingAttachmentInfo* stencil) {
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, extent};
+  rendering.renderArea = area;
   rendering.layerCount = 1;
   rendering.colorAttachmentCount = color ? 1 : 0;
   rendering.pColorAttachments = color;
@@ -49,6 +54,7 @@ void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAtt
   rendering.pStencilAttachment = stencil;
   vkCmdBeginRendering(cmd, &rendering);
   gpu::setViewportAndScissor(cmd, extent);
+  vkCmdSetScissor(cmd, 0, 1, &area);
 }
 
 class Recorder {
@@ -76,6 +82,8 @@ class Recorder {
       }
       for (const PlannedReflector& x : plan_.reflectors) {
         if (!x.onScreen) continue;
+        if (recordDistantCapture(cmd_, c_, plan_, uint32_t(&x - plan_.reflectors.data())))
+          recorded("distant capture");
         backFaces(x);
         recorded("back faces");
         reflectedScene(x);
@@ -262,8 +270,11 @@ class Recorder {
         if (i == x.host->instance || !x.solves[i]) continue;  // not in itself, nor what it cannot show
         bindComputeSets(plan_.instanceMeshSets[i], x.computeSet);
         gpu_shared::HostComputePush push{};
+        push.objectToLocal = plan_.worldToPixels();
         push.instance = i;
         push.command = i;
+        push.cullTriangles = x.cullTriangles ? 1u : 0u;
+        push.screenRect = rectCorners(x.screenRect);
         pushCompute(push);
         vkCmdDispatch(cmd_, groups(plan_.drawn[i].triangleCount), 1, 1);
       }
@@ -306,7 +317,7 @@ class Recorder {
                       gpu::image_use::DepthStencilAttachment.access);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.backDepth.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
-    beginRendering(cmd_, f_.extent, nullptr, &depth, nullptr);
+    beginRendering(cmd_, f_.extent, x.screenRect, nullptr, &depth, nullptr);
     if (x.host->mesh->desc.closed) {
       vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.backFaces[0]);
       bindDrawSets(x, x.meshSet, x.textureSet);
@@ -339,7 +350,7 @@ class Recorder {
         slot_.reflection.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
-    beginRendering(cmd_, f_.extent, &color, &depth, &depth);
+    beginRendering(cmd_, f_.extent, x.screenRect, &color, &depth, &depth);
 
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     bindDrawSets(x, x.meshSet, x.textureSet);
@@ -357,6 +368,7 @@ class Recorder {
                                sizeof(VkDrawIndexedIndirectCommand));
     }
     if (!edges_.empty()) recordEdgeDraws(cmd_, c_, plan_, r, edges_[r], drawPush(x));
+    recordDistantEnvironment(cmd_, c_, plan_, r);  // under the exact reflections
     vkCmdEndRendering(cmd_);
   }
 
@@ -387,7 +399,7 @@ class Recorder {
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
     const VkRenderingAttachmentInfo stencil =
         gpu::renderingAttachment(slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
-    beginRendering(cmd_, f_.extent, &color, &depth, &stencil);
+    beginRendering(cmd_, f_.extent, x.screenRect, &color, &depth, &stencil);
     // The frontmost depth first, then the reflection added only there, once a
     // pixel (see createPipelines): a farther face drawn before a nearer one
     // must not add the reflection a second time.
@@ -473,6 +485,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     FramePlan plan = planFrame(*context, desc);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
+    bindDistant(*context, plan);
     planTemporalReuse(*context, plan);
     const std::vector<EdgeSets> edges = bindEdges(*context, plan);
     Recorder(*context, plan, edges, commandBuffer).record();

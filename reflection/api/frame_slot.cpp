@@ -7,6 +7,7 @@
 #include "engine/gpu/descriptors.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
+#include "reflection/api/distant_envmap.h"
 #include "reflection/api/own_shadows.h"
 #include "shared/host_api.h"
 #include "shared/host_edges.h"
@@ -128,8 +129,9 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
                  kDevice, reflector + "solver results" + vertices);
     ensureBuffer(ctx, r.commands,
                  VkDeviceSize(needs.instances) * sizeof(VkDrawIndexedIndirectCommand),
-                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, kDevice,
-                 reflector + "draw commands");
+                 // Copied out by tests that count the reflected triangles drawn.
+                 kStorage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                 kDevice, reflector + "draw commands");
     ensureBuffer(ctx, r.compacted, VkDeviceSize(needs.indices) * sizeof(uint32_t),
                  kStorage | VK_BUFFER_USAGE_INDEX_BUFFER_BIT, kDevice,
                  reflector + "compacted indices" + indices);
@@ -182,7 +184,10 @@ void destroyFrameSlot(const gpu::Context& ctx, FrameSlot& slot) {
                             &slot.initialEdgeDispatch};
   for (gpu::Buffer* b : buffers)
     if (b->buffer) gpu::destroyBuffer(device, *b);
-  for (SlotReflector& r : slot.reflectors) destroyReflector(device, r);
+  for (SlotReflector& r : slot.reflectors) {
+    destroyReflector(device, r);
+    destroyDistantCapture(ctx, r.distant);
+  }
   destroyOwnShadowMaps(ctx, slot.ownShadows);
   if (slot.pool) vkDestroyDescriptorPool(device, slot.pool, ctx.allocationCallbacks);
   slot = FrameSlot{};

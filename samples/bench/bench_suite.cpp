@@ -262,7 +262,9 @@ void scalingSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOpti
   std::vector<Case> cases;
   for (uint64_t n : counts) cases.push_back({CloudLayout::Around, n});
   for (uint64_t n : o.quick ? std::vector<uint64_t>{10000} : std::vector<uint64_t>{100000, 1000000})
-    for (CloudLayout layout : {CloudLayout::ShadowCone, CloudLayout::BehindCamera}) cases.push_back({layout, n});
+    for (CloudLayout layout : {CloudLayout::ShadowCone, CloudLayout::BehindCamera,
+                               CloudLayout::OffScreenReflections, CloudLayout::Distant})
+      cases.push_back({layout, n});
   const int repeats = o.quick ? std::min(o.repeats, 3) : o.repeats;
   for (const Case& c : cases) {
     const scene::Scene scene = makeScalingScene(c.vertices, c.layout);
@@ -375,6 +377,8 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
   const uint64_t vertices = o.quick ? 10000 : 100000;
   const scene::Scene shadow = makeScalingScene(vertices, CloudLayout::ShadowCone);
   const scene::Scene behind = makeScalingScene(vertices, CloudLayout::BehindCamera);
+  const scene::Scene offScreen = makeScalingScene(vertices, CloudLayout::OffScreenReflections);
+  const scene::Scene distant = makeScalingScene(vertices, CloudLayout::Distant);
   const std::string suffix = " " + std::to_string(vertices);
   // The vertex rule on shadow-cone scenes with the instance rule off (it
   // would take the hidden objects out whole), at 100k and 1M vertices.
@@ -395,6 +399,15 @@ void rulesSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOption
        [](ReflectionRenderOptions& r) { r.renderer.cullOutsideView = false; }, "pass forward"},
       {"no reflection early", &shadow, "shadow cone" + suffix + ", instances solved", noReflectionLate,
        "pass module solve", instancesSolved, true},
+      {"outside reflector rect", &offScreen, "off-screen reflections" + suffix,
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT; },
+       "pass module reflected scene"},
+      {"outside reflector rect", &distant, "distant" + suffix,
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT; },
+       "pass module reflected scene"},
+      {"distant by environment map", &distant, "distant" + suffix,
+       [](ReflectionRenderOptions& r) { r.disabledSkipRules |= SPECULAR_SKIP_DISTANT_BY_ENVMAP; },
+       "pass module solve"},
   };
   // At 1M solved vertices the edge pass's buffers exceed lavapipe's 128 MiB
   // storage-buffer range: the paper's edges there.
