@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(specular LANGUAGES C CXX VERSION 0.3.0)
+project(specular LANGUAGES C CXX VERSION 0.4.0)
 
 # Accurate specular reflections in real time (Roger, Holzschuch, Sillion 2006):
 # a headless Vulkan 1.3 engine, the reflection module, and an Embree reference.

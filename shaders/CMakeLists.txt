@@ -18,6 +18,7 @@ specular_add_shaders(specular_shaders
   reflector_surface.vert
   envmap_reflection.frag
   host/host_cube_build.comp
+  host/host_patches.comp
   host/host_transform.comp
   host/host_results_to_world.comp
   host/host_compact.comp

@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 3, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 4, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -406,6 +406,23 @@ typedef struct SpecularContextDesc {
    * cannot see the host rewrite a mesh's vertex buffers: a host that does
    * sets SpecularFrameDesc::verticesChanged for that frame. */
   VkBool32 reuseStaticSolutions;
+
+  /* Fields added in version 0.4 (zero for an older host: one reflection per
+   * vertex). */
+
+  /* VK_TRUE: a mesh reflector that is star-shaped but not convex (a teapot's
+   * lid, neck and ring) shows every visible reflection of a vertex, not one.
+   * At specularCreateReflectorShape its triangles are split into patches: the
+   * convex and flat part, and each connected region of at least 8 triangles
+   * where the surface curves inwards (up to 7, the largest). Each frame every
+   * patch is solved on its own (from the start in it that is closest to a
+   * mirror direction, an answer outside it being no reflection), masked to
+   * its own pixels and composited, as if it were a reflector of its own: its
+   * solve, reflected-scene draw and edge pass are repeated per patch. A
+   * frame's SpecularReflector::mesh other than the shape's is drawn as one
+   * patch.
+   * specularCmdCopySolverResults copies the first patch's answers. */
+  VkBool32 severalReflections;
 } SpecularContextDesc;
 
 typedef enum SpecularSkipRule {

@@ -15,6 +15,8 @@ add_library(specular_reflections
   temporal_reuse.cpp
   host_instance.cpp
   own_shadows.cpp
+  patch_pass.cpp
+  reflector_patches.cpp
   requirements.cpp
 )
 target_include_directories(specular_reflections PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -13,6 +13,7 @@
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_state.h"
 #include "reflection/api/cube_build.h"
+#include "reflection/api/reflector_patches.h"
 #include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::reflection::api {
@@ -142,9 +143,16 @@ void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
   cube->faceSize = faceSize;
   cube->origin = origin;
   shape.model = cubeMapReflector(cube, side);
+  // Several reflections per vertex (reflector_patches.h): a mirror seen
+  // from outside, split where it is not convex.
+  if (c.desc.severalReflections && side == MirrorSide::Outside) {
+    const PatchSplit split = splitIntoPatches(d.cpuPositions, d.mesh->desc.vertexCount, d.cpuIndices,
+                                              d.mesh->desc.indexCount, shape.boundsRadius);
+    if (split.count > 1) shape.patches = createPatches(c, *d.mesh, d.cpuIndices, split);
+  }
   recordCubeBuild(c, d.uploadCommandBuffer, *d.mesh, origin, faceSize,
                   binTriangles(d.cpuPositions, d.cpuIndices, d.mesh->desc.indexCount, origin),
-                  shape.cube);
+                  shape.cube, shape.patches.get());
 }
 
 // Queues `release` until every slot has been recorded again.

@@ -120,13 +120,15 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
                                            "main", cache, cb);
   }
   {
-    // The mesh cube-map build: the mesh set, then its HostInstance and the cube.
+    // The mesh cube-map build: the mesh set, then its HostInstance, the cube,
+    // the tiles' triangles, and each triangle's patch with the patch cube.
     const gpu::DescriptorBinding bindings[] = {
         {0, kStorage, kCompute}, {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute},
-        {2, kStorage, kCompute}};
+        {2, kStorage, kCompute}, {3, kStorage, kCompute},
+        {4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kCompute}};
     p.cubeBuildSet = gpu::createDescriptorSetLayout(device, bindings, cb);
     const VkDescriptorSetLayout sets[] = {p.meshSet, p.cubeBuildSet};
-    const VkPushConstantRange push{kCompute, 0, 5 * sizeof(uint32_t)};
+    const VkPushConstantRange push{kCompute, 0, 6 * sizeof(uint32_t)};
     p.cubeBuildLayout = gpu::createPipelineLayout(device, sets, {&push, 1}, cb);
     Module build(device, spv_host_cube_build_comp, cb);
     p.cubeBuild = gpu::createComputePipeline(device, p.cubeBuildLayout, build.module, nullptr,

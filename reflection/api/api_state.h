@@ -19,6 +19,11 @@
 #include "reflection/solver/solver_pass.h"
 #include "specular/reflections.h"
 
+namespace spec::reflection::api {
+struct ReflectorPatches;  // reflector_patches.h
+struct PatchPipelines;    // patch_pass.h
+}  // namespace spec::reflection::api
+
 struct SpecularMesh_T {
   SpecularContext owner = nullptr;
   SpecularMeshDesc desc{};
@@ -35,6 +40,9 @@ struct SpecularReflectorShape_T {
   glm::vec3 boundsCenter{0.0f};            // own space: a sphere holding the surface
   float boundsRadius = 0.0f;
   spec::reflection::GpuReflectorCubeMap cube;  // MESH only
+  // MESH with SpecularContextDesc::severalReflections, when not convex: its
+  // patches (reflector_patches.h); null otherwise.
+  std::shared_ptr<spec::reflection::api::ReflectorPatches> patches;
   bool destroyed = false;
 };
 
@@ -169,6 +177,7 @@ struct SpecularContext_T {
   spec::reflection::api::OwnShadowPass ownShadowPass;
   spec::reflection::api::EdgeOptions edges;
   spec::reflection::api::EdgePipelines edgePipelines;
+  std::shared_ptr<spec::reflection::api::PatchPipelines> patchPipelines;  // made on first use
   VkSampler pointSampler = VK_NULL_HANDLE;
   VkSampler shadowSampler = VK_NULL_HANDLE;  // comparison, linear
   spec::gpu::Image white;          // 1x1 base colour stand-in

@@ -165,7 +165,7 @@ float checkStarShaped(const SpecularReflectorShapeDesc& d, const SpecularMeshDes
 
 void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMesh_T& mesh,
                      const glm::vec3& origin, uint32_t faceSize, const std::vector<uint32_t>& bins,
-                     GpuReflectorCubeMap& cube) {
+                     GpuReflectorCubeMap& cube, ReflectorPatches* patches) {
   checkCubeFaceSize(faceSize);
   const VkDevice device = c.gpu.device;
   const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
@@ -178,6 +178,8 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
     VkImageView layers = VK_NULL_HANDLE;
     gpu::Buffer entry, tiles;
     VkDescriptorPool pool = VK_NULL_HANDLE;
+    gpu::Image noPatches;  // 1x1 stand-in for binding 4 of a shape with no patches
+    VkImageView noPatchLayers = VK_NULL_HANDLE;
   };
   auto build = std::make_shared<BuildResources>(BuildResources{device, cb});
   c.pendingReleases.push_back([build] {
@@ -185,6 +187,8 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
     if (build->layers) vkDestroyImageView(build->device, build->layers, build->cb);
     if (build->entry.buffer) gpu::destroyBuffer(build->device, build->entry);
     if (build->tiles.buffer) gpu::destroyBuffer(build->device, build->tiles);
+    if (build->noPatchLayers) vkDestroyImageView(build->device, build->noPatchLayers, build->cb);
+    if (build->noPatches.image) gpu::destroyImage(build->device, build->noPatches);
   });
 
   const uint64_t cubeBytes = uint64_t(faceSize) * faceSize * 6 * 16;
@@ -195,6 +199,18 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
                    c.gpu, faceSize, VK_FORMAT_R32G32B32A32_SFLOAT,
                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT);
              });
+  // The patch cube (or its stand-in), R32_UINT, one word per texel.
+  gpu::Image& patchImage = patches ? patches->cube : build->noPatches;
+  const uint32_t patchFaceSize = patches ? faceSize : 1;
+  allocating("the mesh reflector's patch cube (" +
+                 std::to_string(uint64_t(patchFaceSize) * patchFaceSize * 6 * 4) + " bytes)",
+             [&] {
+               patchImage = gpu::createCubeImage(c.gpu, patchFaceSize, VK_FORMAT_R32_UINT,
+                                                 VK_IMAGE_USAGE_STORAGE_BIT);
+             });
+  VkImageView& patchLayers = patches ? patches->layers : build->noPatchLayers;
+  patchLayers = gpu::createImageView(device, patchImage.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                                     VK_FORMAT_R32_UINT, VK_IMAGE_ASPECT_COLOR_BIT, 0, 6, 0, 1, cb);
   gpu::SamplerDesc sampler;
   sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   sampler.maxLod = 0.0f;
@@ -220,8 +236,8 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
   const gpu_shared::HostInstance instance = drawEntry(mesh, glm::mat4(1.0f), SpecularMaterial{}, 0, 0);
   std::memcpy(entry.mapped, &instance, sizeof(instance));
   std::memcpy(tiles.mapped, bins.data(), bins.size() * sizeof(uint32_t));
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},
-                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
+                                        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2}};
   build->pool = gpu::createDescriptorPool(device, 2, sizes, cb);
   const VkDescriptorPool pool = build->pool;
 
@@ -239,9 +255,13 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
       .buffer(0, kStorage, entry.buffer)
       .image(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, layers, VK_IMAGE_LAYOUT_GENERAL)
       .buffer(2, kStorage, tiles.buffer)
+      .buffer(3, kStorage, patches ? patches->patchOfTriangle.buffer : tiles.buffer)
+      .image(4, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, patchLayers, VK_IMAGE_LAYOUT_GENERAL)
       .update(device);
 
   gpu::transitionImage(cmd, cube.image.image, VK_IMAGE_ASPECT_COLOR_BIT, gpu::image_use::Undefined,
+                       gpu::image_use::ComputeStorageWrite);
+  gpu::transitionImage(cmd, patchImage.image, VK_IMAGE_ASPECT_COLOR_BIT, gpu::image_use::Undefined,
                        gpu::image_use::ComputeStorageWrite);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, c.pipelines.cubeBuild);
   const VkDescriptorSet sets[] = {meshSet, buildSet};
@@ -251,12 +271,18 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
     glm::vec3 origin;
     uint32_t faceSize;
     uint32_t triangleCount;
-  } push{origin, faceSize, d.indexCount / 3};
+    uint32_t writePatches;
+  } push{origin, faceSize, d.indexCount / 3, patches ? 1u : 0u};
   vkCmdPushConstants(cmd, c.pipelines.cubeBuildLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push),
                      &push);
   vkCmdDispatch(cmd, (faceSize + 7) / 8, (faceSize + 7) / 8, 6);
   gpu::transitionImage(cmd, cube.image.image, VK_IMAGE_ASPECT_COLOR_BIT,
                        gpu::image_use::ComputeStorageWrite, gpu::image_use::ComputeSampled);
+  // The patch passes read it as storage (GENERAL) in later frames.
+  gpu::imageBarrier(cmd, patchImage.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 }  // namespace spec::reflection::api

@@ -11,6 +11,7 @@
 #include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
+#include "reflection/api/reflector_patches.h"
 
 namespace spec::reflection::api {
 
@@ -31,9 +32,10 @@ std::vector<uint32_t> binTriangles(const float* positions, const uint32_t* indic
 // Creates the cube (RGBA32F, STORAGE + SAMPLED) and its sampler and records
 // its build into `cmd` (with the bins of binTriangles), leaving it in SHADER_READ_ONLY_OPTIMAL for the
 // solver's COMPUTE_SHADER sampled reads. What the build uses goes to
-// context.pendingReleases.
+// context.pendingReleases. With `patches`, also creates and writes their
+// patch cube (left in GENERAL for the patch passes' storage reads).
 void recordCubeBuild(SpecularContext_T& context, VkCommandBuffer cmd, const SpecularMesh_T& mesh,
                      const glm::vec3& origin, uint32_t faceSize, const std::vector<uint32_t>& bins,
-                     GpuReflectorCubeMap& cube);
+                     GpuReflectorCubeMap& cube, ReflectorPatches* patches);
 
 }  // namespace spec::reflection::api

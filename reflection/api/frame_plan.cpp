@@ -12,6 +12,7 @@
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/host_instance.h"
+#include "reflection/api/reflector_patches.h"
 #include "engine/base/error.h"
 #include "reflection/shape/ellipsoid_transform.h"
 #include "reflection/shape/sphere_shadow.h"
@@ -359,7 +360,7 @@ void bindFrame(SpecularContext_T& c, FramePlan& plan) {
   needs.shadowLayers = f.shadows.depthArrayView ? f.shadows.layerCount
                       : plan.ownShadows        ? uint32_t(plan.ownShadows->plan.layers.size())
                                                : 0;
-  needs.meshSets = f.instanceCount + f.reflectorCount;
+  needs.meshSets = f.instanceCount + uint32_t(plan.reflectors.size());
   needs.textureSets = distinctTextures(f);
   prepareFrameSlot(c, slot, needs);
   writeUploads(plan, slot);
@@ -382,7 +383,7 @@ void bindFrame(SpecularContext_T& c, FramePlan& plan) {
     PlannedReflector& x = plan.reflectors[r];
     if (!x.onScreen) continue;
     const SlotReflector& buffers = slot.reflectors[r];
-    x.meshSet = cache.mesh(*x.host->mesh);
+    x.meshSet = cache.mesh(x.patch ? x.shape->patches->sorted : *x.host->mesh);  // patch_pass.h
     x.textureSet = cache.texture(x.host->material);
     x.computeSet = gpu::allocateDescriptorSet(device, slot.pool, c.pipelines.computeSet);
     gpu::DescriptorWriter(x.computeSet)

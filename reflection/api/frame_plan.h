@@ -41,6 +41,11 @@ struct PlannedReflector {
   bool trackMotion = false;
   float depthScale = 1.0f;
   uint32_t drawEntry = 0;  // its HostInstance
+  // A split shape (patch_pass.h): 1 + the patch this entry solves and draws,
+  // and the range of the shape's sorted indices its mask draws; 0: whole.
+  uint32_t patch = 0;
+  uint32_t maskFirstIndex = 0;
+  uint32_t maskIndexCount = 0;
   VkDescriptorSet computeSet = VK_NULL_HANDLE;
   VkDescriptorSet drawSet = VK_NULL_HANDLE;
   SolverBindings solverSet;

@@ -14,6 +14,7 @@
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_plan.h"
+#include "reflection/api/patch_pass.h"
 #include "reflection/api/temporal_reuse.h"
 
 namespace spec::reflection::api {
@@ -54,9 +55,9 @@ void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRenderingAtt
 class Recorder {
  public:
   Recorder(SpecularContext_T& c, const FramePlan& plan, const std::vector<EdgeSets>& edges,
-           VkCommandBuffer cmd)
+           const std::vector<VkDescriptorSet>& patchSets, VkCommandBuffer cmd)
       : c_(c), p_(c.pipelines), plan_(plan), f_(*plan.frame), slot_(c.slots[plan.slotIndex]),
-        edges_(edges), cmd_(cmd) {}
+        edges_(edges), patchSets_(patchSets), cmd_(cmd) {}
 
   void record() {
     if (!c_.standInsCleared) clearStandIns();
@@ -166,15 +167,24 @@ class Recorder {
       }
     }
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead);
-    for (const PlannedReflector& x : plan_.reflectors) {
-      if (!x.solvesNow()) continue;
-      for (const auto& [first, end] : solvedRuns(x)) {
-        gpu_shared::SolverParams params = x.params;
-        params.counts = glm::uvec2(end, first);
-        recordSolve(cmd_, c_.solverPass, x.solverSet, params);
+    const SolveWhere solveWhere = [this](const std::function<bool(const PlannedReflector&)>& which,
+                                         uint32_t flags) {
+      for (const PlannedReflector& x : plan_.reflectors) {
+        if (!x.solvesNow() || !which(x)) continue;
+        for (const auto& [first, end] : solvedRuns(x)) {
+          gpu_shared::SolverParams params = x.params;
+          params.counts = glm::uvec2(end, first);
+          params.flags |= flags;
+          recordSolve(cmd_, c_.solverPass, x.solverSet, params);
+        }
       }
-    }
+    };
+    // A split reflector's later patches start from what its patch 0 found
+    // (patch_pass.h): solved after it.
+    solveWhere([](const PlannedReflector& x) { return x.patch <= 1; }, 0);
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
+    recordPatchSolves(cmd_, c_, plan_, patchSets_, [this](const PlannedReflector& x) { return solvedRuns(x); },
+                      solveWhere);
     bindCompute(p_.resultsToWorld);
     for (const PlannedReflector& x : plan_.reflectors) {
       if (!x.solvesNow() || !x.cubeMap) continue;  // analytic ones were solved in world space
@@ -343,7 +353,10 @@ class Recorder {
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     bindDrawSets(x, x.meshSet, x.textureSet);
     const bool fromIds = c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
-    vkCmdDraw(cmd_, fromIds ? 3 : reflectorIndexCount(x), 1, 0, 0);
+    // A patch (patch_pass.h): its own triangles only.
+    if (x.patch && fromIds) recordPatchMaskFromIds(cmd_, c_, x, f_.extent);
+    else if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
+    else vkCmdDraw(cmd_, fromIds ? 3 : reflectorIndexCount(x), 1, 0, 0);
 
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.reflected);
     const uint32_t r = uint32_t(&x - plan_.reflectors.data());
@@ -404,6 +417,7 @@ class Recorder {
   const SpecularFrameDesc& f_;
   FrameSlot& slot_;
   const std::vector<EdgeSets>& edges_;  // per reflector; empty: the paper's edges
+  const std::vector<VkDescriptorSet>& patchSets_;  // per reflector (patch_pass.h)
   VkCommandBuffer cmd_;
 };
 
@@ -470,18 +484,21 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     SpecularFrameDesc desc{};  // fields beyond the host's structSize stay zero
     std::memcpy(&desc, frame, std::min<size_t>(frame->structSize, sizeof(desc)));
     FramePlan plan = planFrame(*context, desc);
+    addPatchReflectors(plan);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
     planTemporalReuse(*context, plan);
+    const std::vector<VkDescriptorSet> patchSets = bindPatches(*context, plan);
     const std::vector<EdgeSets> edges = bindEdges(*context, plan);
-    Recorder(*context, plan, edges, commandBuffer).record();
+    Recorder(*context, plan, edges, patchSets, commandBuffer).record();
     rememberSolves(*context, plan);
     FrameSlot& slot = context->slots[plan.slotIndex];
     slot.worldVertexCount = plan.worldVertices;
-    slot.onScreen.assign(plan.reflectors.size(), false);
+    // The host's reflectors (a split one's patches after them are internal).
+    slot.onScreen.assign(desc.reflectorCount, false);
     uint32_t onScreen = 0, reused = 0, warm = 0;
     uint64_t solved = 0;
-    for (size_t r = 0; r < plan.reflectors.size(); ++r) {
+    for (size_t r = 0; r < desc.reflectorCount; ++r) {
       const PlannedReflector& x = plan.reflectors[r];
       slot.onScreen[r] = x.onScreen;
       onScreen += x.onScreen ? 1 : 0;

@@ -71,6 +71,7 @@ void createExact(const gpu::Context& ctx, VkCommandPool pool, ReflectionRenderer
   hostOptions.disabledSkipRules = options.disabledSkipRules;
   hostOptions.warmStart = options.warmStart;
   hostOptions.reuseStaticSolutions = options.reuseStaticSolutions;
+  hostOptions.severalReflections = options.severalReflections;
   hostOptions.reflectors = std::move(setups);
   r.exact = host::createRenderHost(ctx, pool, *r.renderer, *r.scene, hostOptions);
   r.worldVertices = worldVertexLayout(*r.scene).count;

@@ -196,6 +196,7 @@ RenderHost createRenderHost(const gpu::Context& ctx, VkCommandPool pool,
     std::memcpy(desc.ownShadowBounds, bounds, sizeof(desc.ownShadowBounds));
   }
   desc.edges = options.edges;
+  desc.severalReflections = options.severalReflections ? VK_TRUE : VK_FALSE;
   desc.disabledSkipRules = options.disabledSkipRules;
   desc.warmStart = options.warmStart ? VK_TRUE : VK_FALSE;
   desc.reuseStaticSolutions = options.reuseStaticSolutions ? VK_TRUE : VK_FALSE;

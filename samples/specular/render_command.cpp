@@ -45,6 +45,9 @@ const char* kRenderHelp =
     "                         exact: between the vertices, triangles cut where their\n"
     "                         reflection ends and edges split where it curves (refine,\n"
     "                         default), cut only (clip), or the paper's (vertices)\n"
+    "  --reflections all|one  exact: every visible reflection of a vertex on a non-convex\n"
+    "                         mesh reflector, one per patch of one curvature (all), or\n"
+    "                         one per vertex (one, default)\n"
     "  --envmap-size N        envmap: cube face size, 8..4096 (default 256)\n"
     "  --parallax             envmap: box-projected (parallax-corrected) lookup\n"
     "  --bounces N            embree: mirror bounces followed per path, 0..16 (default 1)\n"
@@ -68,7 +71,8 @@ int runRender(const std::vector<std::string>& argv) {
   std::vector<std::string> valueOptions = sceneOptionNames();
   for (const std::string& name : outputOptionNames()) valueOptions.push_back(name);
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
-  for (const char* name : {"--size", "--method", "--edges", "--envmap-size", "--bounces", "--threads", "--device"})
+  for (const char* name :
+       {"--size", "--method", "--edges", "--reflections", "--envmap-size", "--bounces", "--threads", "--device"})
     valueOptions.push_back(name);
   const Arguments args(argv, valueOptions, {"--compare", "--parallax", "--cpu", "--validate", "--help"});
   if (args.has("--help")) {
@@ -96,6 +100,8 @@ int runRender(const std::vector<std::string>& argv) {
   options.edges = edges == "refine" ? SPECULAR_EDGES_CLIP_AND_REFINE
                   : edges == "clip" ? SPECULAR_EDGES_CLIP
                                     : SPECULAR_EDGES_VERTICES;
+  options.severalReflections =
+      args.choice("--reflections", {"all", "one"}).value_or("one") == "all";
   options.envMap.faceSize = uint32_t(args.integer("--envmap-size", 8, 4096).value_or(options.envMap.faceSize));
   options.envMap.parallaxCorrected = args.has("--parallax");
   args.integer("--bounces", 0, 16);

@@ -10,6 +10,8 @@
 // reflection/solver/reflector_mesh_cube_map.cpp does. Layers +X,-X,+Y,-Y,+Z,-Z,
 // texel directions as cubeFaceDirection there. A texel whose ray misses
 // (O not enclosed) stores r = 0; the CPU check at creation refuses such meshes.
+// With writePatches (a shape split into patches, reflector_patches.h) the
+// patch cube gets 1 << the hit triangle's patch per texel.
 #include "shared/host_api.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -18,6 +20,7 @@ layout(push_constant) uniform Push {
   vec3 origin;
   uint faceSize;
   uint triangleCount;
+  uint writePatches;
 } push;
 
 #include "host_geometry.glsl"
@@ -27,6 +30,8 @@ layout(set = 1, binding = 1, rgba32f) uniform writeonly image2DArray cube;
 // [0, 6 * 256]: each tile's first entry in the list after them; then triangle numbers.
 layout(std430, set = 1, binding = 2) readonly buffer Tiles { uint tiles[]; };
 #define TILES_PER_SIDE 16u
+layout(std430, set = 1, binding = 3) readonly buffer Patches { uint patchOfTriangle[]; };
+layout(set = 1, binding = 4, r32ui) uniform writeonly uimage2DArray patchCube;
 
 vec3 faceDirection(uint face, float s, float t) {
   float sc = 2.0 * s - 1.0;
@@ -77,6 +82,8 @@ void main() {
       hitUv = vec2(u, v);
     }
   }
+  if (push.writePatches != 0u)
+    imageStore(patchCube, ivec3(id), uvec4(hitTriangle == 0xFFFFFFFFu ? 0u : 1u << patchOfTriangle[hitTriangle]));
   if (hitTriangle == 0xFFFFFFFFu) {
     imageStore(cube, ivec3(id), vec4(0.0));
     return;

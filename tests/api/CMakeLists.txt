@@ -11,6 +11,7 @@ specular_add_test(specular_api_tests
     composite_test.cpp
     api_pass_recorded_test.cpp
     api_requirements_test.cpp
+    api_several_reflections_test.cpp
     api_skip_rules_test.cpp
     api_test_host.cpp
     api_temporal_test.cpp

@@ -1,0 +1,245 @@
+#include "reflection/api/patch_pass.h"
+
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/descriptors.h"
+#include "engine/gpu/pipeline.h"
+#include "engine/gpu/scope_exit.h"
+#include "engine/gpu/shader_module.h"
+#include "host_mask_id_frag.spv.h"
+#include "host_patches_comp.spv.h"
+#include "host_reflector_vert.spv.h"
+#include "reflection/api/api_pipelines.h"
+#include "reflection/api/frame_plan.h"
+#include "reflection/api/reflector_patches.h"
+#include "reflection/solver/reflector_cube_map.h"
+
+namespace spec::reflection::api {
+
+struct PatchPipelines {
+  VkDevice device = VK_NULL_HANDLE;
+  const VkAllocationCallbacks* callbacks = nullptr;
+  VkDescriptorSetLayout set = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  // The mask from ids: the other patches' depth, then the patch's stencil.
+  VkPipeline occluders = VK_NULL_HANDLE;
+  VkPipeline maskIds = VK_NULL_HANDLE;
+  std::vector<VkDescriptorPool> slotPools;  // per frame slot, reset by its next frame
+  std::vector<uint32_t> slotPoolSets;       // sets each pool holds
+
+  ~PatchPipelines() {
+    for (VkDescriptorPool pool : slotPools)
+      if (pool) vkDestroyDescriptorPool(device, pool, callbacks);
+    for (VkPipeline p : {pipeline, occluders, maskIds})
+      if (p) vkDestroyPipeline(device, p, callbacks);
+    if (layout) vkDestroyPipelineLayout(device, layout, callbacks);
+    if (set) vkDestroyDescriptorSetLayout(device, set, callbacks);
+  }
+};
+
+namespace {
+
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+constexpr uint32_t kLocalSize = 64;  // host_patches.comp
+
+struct PatchPush {
+  glm::vec4 eye;
+  glm::vec4 origin;
+  uint32_t first, end, patchIndex, mode;
+  uint32_t candidateFirst, candidateCount, faceSize, unused;
+};
+
+PatchPipelines& pipelines(SpecularContext_T& c) {
+  if (c.patchPipelines) return *c.patchPipelines;
+  auto p = std::make_shared<PatchPipelines>();
+  p->device = c.gpu.device;
+  p->callbacks = c.desc.allocationCallbacks;
+  constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
+  const gpu::DescriptorBinding bindings[] = {
+      {0, kStorage, kCompute}, {1, kStorage, kCompute}, {2, kStorage, kCompute},
+      {3, kStorageImage, kCompute}, {4, kStorage, kCompute}};
+  p->set = gpu::createDescriptorSetLayout(p->device, bindings, p->callbacks);
+  const VkPushConstantRange push{kCompute, 0, sizeof(PatchPush)};
+  p->layout = gpu::createPipelineLayout(p->device, {&p->set, 1}, {&push, 1}, p->callbacks);
+  VkShaderModule shader = gpu::createShaderModule(p->device, spv_host_patches_comp, p->callbacks);
+  gpu::ScopeExit release([&] { vkDestroyShaderModule(p->device, shader, p->callbacks); });
+  p->pipeline = gpu::createComputePipeline(p->device, p->layout, shader, nullptr, "main",
+                                           c.desc.pipelineCache, p->callbacks);
+  if (c.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE) {
+    VkShaderModule vertex = gpu::createShaderModule(p->device, spv_host_reflector_vert, p->callbacks);
+    gpu::ScopeExit releaseVertex([&] { vkDestroyShaderModule(p->device, vertex, p->callbacks); });
+    VkShaderModule ids = gpu::createShaderModule(p->device, spv_host_mask_id_frag, p->callbacks);
+    gpu::ScopeExit releaseIds([&] { vkDestroyShaderModule(p->device, ids, p->callbacks); });
+    gpu::GraphicsPipelineDesc desc = reflectedSceneState(c.desc.pipelineCache, c.depthStencilFormat);
+    desc.vertexShader = vertex;
+    desc.colorWrite = false;
+    desc.stencilTest = false;
+    p->occluders = gpu::createGraphicsPipeline(p->device, c.pipelines.drawLayout, desc, p->callbacks);
+    desc.fragmentShader = ids;
+    desc.stencilTest = true;
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_ALWAYS, VK_STENCIL_OP_REPLACE, 1);
+    desc.stencilBack = desc.stencilFront;
+    p->maskIds = gpu::createGraphicsPipeline(p->device, c.pipelines.drawLayout, desc, p->callbacks);
+  }
+  p->slotPools.assign(c.desc.framesInFlight, VK_NULL_HANDLE);
+  p->slotPoolSets.assign(c.desc.framesInFlight, 0);
+  c.patchPipelines = p;
+  return *p;
+}
+
+// The slot's pool, reset (its previous frame finished) and big enough.
+VkDescriptorPool slotPool(PatchPipelines& p, uint32_t slot, uint32_t sets) {
+  VkDescriptorPool& pool = p.slotPools[slot];
+  if (pool && p.slotPoolSets[slot] < sets) {
+    vkDestroyDescriptorPool(p.device, pool, p.callbacks);
+    pool = VK_NULL_HANDLE;
+  }
+  if (!pool) {
+    p.slotPoolSets[slot] = std::max(sets, 2u * p.slotPoolSets[slot]);
+    const uint32_t n = p.slotPoolSets[slot];
+    const VkDescriptorPoolSize sizes[] = {{kStorage, 4 * n}, {kStorageImage, n}};
+    pool = gpu::createDescriptorPool(p.device, n, sizes, p.callbacks);
+  } else {
+    vkResetDescriptorPool(p.device, pool, 0);
+  }
+  return pool;
+}
+
+// The pass over the patches after the first (`first` false) or the first.
+bool recordPass(VkCommandBuffer cmd, SpecularContext_T& c, const FramePlan& plan,
+                const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs, uint32_t mode,
+                bool first) {
+  bool any = false;
+  for (uint32_t r = 0; r < plan.reflectors.size(); ++r) {
+    const PlannedReflector& x = plan.reflectors[r];
+    if (!x.patch || !x.solvesNow() || (x.patch == 1) != first) continue;
+    const PatchPipelines& p = *c.patchPipelines;
+    if (!any) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+    any = true;
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &sets[r], 0, nullptr);
+    PatchPush push{};
+    push.eye = x.params.eye;
+    push.origin = x.params.origin;
+    push.patchIndex = x.patch - 1;
+    push.mode = mode;
+    push.candidateFirst = push.patchIndex * kPatchCandidates;
+    push.candidateCount = kPatchCandidates;
+    push.faceSize = x.shape->model.cubeMap->faceSize;
+
+    for (const auto& [first, end] : runs(x)) {
+      push.first = first;
+      push.end = end;
+      vkCmdPushConstants(cmd, p.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+      vkCmdDispatch(cmd, (end - first + kLocalSize - 1) / kLocalSize, 1, 1);
+    }
+  }
+  return any;
+}
+
+// False when every candidate of patch k turns clearly away from the eye (a
+// teapot's base seen from above): none of its pixels can be seen. The
+// candidates sample the patch sparsely, hence the margin.
+bool mayFaceTheEye(const ReflectorPatches& patches, uint32_t k, const glm::vec3& eye) {
+  for (uint32_t j = 0; j < kPatchCandidates; ++j) {
+    const glm::vec3 p(patches.cpuCandidates[2 * (k * kPatchCandidates + j)]);
+    const glm::vec3 n(patches.cpuCandidates[2 * (k * kPatchCandidates + j) + 1]);
+    if (glm::dot(n, glm::normalize(eye - p)) > -0.3f) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void addPatchReflectors(FramePlan& plan) {
+  const uint32_t hostReflectors = uint32_t(plan.reflectors.size());
+  for (uint32_t r = 0; r < hostReflectors; ++r) {
+    PlannedReflector& x = plan.reflectors[r];
+    const ReflectorPatches* patches = x.shape->patches.get();
+    // A frame's mesh other than the shape's: its triangles are not the ones split.
+    if (!x.onScreen || !patches || x.host->mesh != patches->source) continue;
+    gpu_shared::HostInstance sorted = plan.drawn[x.drawEntry];
+    sorted.indexOffset = 0;
+    sorted.index16 = 0;
+    x.drawEntry = uint32_t(plan.drawn.size());
+    plan.drawn.push_back(sorted);
+    const glm::vec3 eye(x.params.eye);  // the reflector's own space
+    for (uint32_t k = patches->count; k-- > 0;) {
+      if (k > 0 && !mayFaceTheEye(*patches, k, eye)) continue;
+      PlannedReflector entry = plan.reflectors[r];
+      entry.patch = k + 1;
+      entry.maskFirstIndex = 3 * patches->firstTriangle[k];
+      entry.maskIndexCount = 3 * patches->triangleCount[k];
+      if (k == 0) plan.reflectors[r] = entry;
+      else plan.reflectors.push_back(entry);
+    }
+  }
+}
+
+std::vector<VkDescriptorSet> bindPatches(SpecularContext_T& c, FramePlan& plan) {
+  std::vector<VkDescriptorSet> sets(plan.reflectors.size(), VK_NULL_HANDLE);
+  uint32_t needed = 0;
+  for (const PlannedReflector& x : plan.reflectors) needed += x.patch && x.solvesNow() ? 1 : 0;
+  if (needed == 0) return sets;
+  PatchPipelines& p = pipelines(c);
+  const VkDescriptorPool pool = slotPool(p, plan.slotIndex, needed);
+  const FrameSlot& slot = c.slots[plan.slotIndex];
+  for (uint32_t r = 0; r < plan.reflectors.size(); ++r) {
+    PlannedReflector& x = plan.reflectors[r];
+    if (!x.patch || !x.solvesNow()) continue;
+    uint32_t first = r;  // the reflector's patch 0: the host's entry
+    while (first > 0 && !(plan.reflectors[first].host == x.host && plan.reflectors[first].patch == 1)) --first;
+    sets[r] = gpu::allocateDescriptorSet(p.device, pool, p.set);
+    const ReflectorPatches& patches = *x.shape->patches;
+    gpu::DescriptorWriter(sets[r])
+        .buffer(0, kStorage, slot.reflectors[r].local.buffer)
+        .buffer(1, kStorage, slot.reflectors[r].results.buffer)
+        .buffer(2, kStorage, patches.candidates.buffer)
+        .image(3, kStorageImage, patches.layers, VK_IMAGE_LAYOUT_GENERAL)
+        // Patch 0 itself never reads it: a buffer its filter does not write.
+        .buffer(4, kStorage, first == r ? patches.candidates.buffer : slot.reflectors[first].results.buffer)
+        .update(p.device);
+  }
+  return sets;
+}
+
+void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePlan& plan,
+                       const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs,
+                       const SolveWhere& solveWhere) {
+  const auto barrier = [cmd] {
+    gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  };
+  // The later patches' sets hold patch 0's answers: every pass over them
+  // comes before a pass that rewrites patch 0's, with a barrier between.
+  if (!recordPass(cmd, c, plan, sets, runs, 0, false)) return;
+  barrier();
+  // The start pass's directions are warm starts.
+  solveWhere([](const PlannedReflector& x) { return x.patch > 1; }, SPEC_SOLVER_WARM_USE);
+  barrier();
+  recordPass(cmd, c, plan, sets, runs, 1, false);
+  barrier();
+  recordPass(cmd, c, plan, sets, runs, 1, true);
+  barrier();
+}
+
+void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& c, const PlannedReflector& x,
+                            VkExtent2D extent) {
+  const PatchPipelines& p = pipelines(c);
+  const uint32_t end = x.maskFirstIndex + x.maskIndexCount;
+  const uint32_t total = x.host->mesh->desc.indexCount;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.occluders);
+  if (x.maskFirstIndex > 0) vkCmdDraw(cmd, x.maskFirstIndex, 1, 0, 0);
+  if (end < total) vkCmdDraw(cmd, total - end, 1, end, 0);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.maskIds);
+  vkCmdDraw(cmd, x.maskIndexCount, 1, x.maskFirstIndex, 0);
+  // The reflected scene tests its own depth: cleared, the stencil kept.
+  VkClearAttachment clear{};
+  clear.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+  clear.clearValue.depthStencil = {1.0f, 0};
+  const VkClearRect rect{{{0, 0}, extent}, 0, 1};
+  vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
+}
+
+}  // namespace spec::reflection::api

@@ -1,0 +1,59 @@
+#pragma once
+// The frame side of several reflections per vertex (reflector_patches.h): a
+// reflector whose shape is split is planned as one internal reflector per
+// patch, each with its own buffers, solve, edge pass, mask and composite.
+// Patch 0 (the largest) is solved first, from the solver's arc start. Then a
+// pass writes every vertex's start for each other patch as a warm start:
+// patch 0's answer where it lies on the patch, else the patch's candidate
+// whose normal is nearest the half vector of E and V (a vertex with no
+// candidate within 25 degrees is skipped); each is solved from there, and a
+// pass turns an answer outside its patch (by the patch cube, one texel of
+// slack) into no reflection. The
+// mask of a patch draws only its triangles (with an id mask, where no other
+// patch is in front). Internal to reflection/api.
+#include <cstdint>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "engine/gpu/vulkan_api.h"
+
+#include "reflection/api/api_state.h"
+
+namespace spec::reflection::api {
+
+struct FramePlan;
+struct PlannedReflector;
+
+// After planFrame: each split reflector on screen becomes its patch 0, and
+// its other patches are appended to plan.reflectors (after the host's).
+void addPatchReflectors(FramePlan& plan);
+
+// After planTemporalReuse: the patches' sets (per planned reflector, null
+// for the unsplit).
+std::vector<VkDescriptorSet> bindPatches(SpecularContext_T& context, FramePlan& plan);
+
+// The world-vertex ranges [first, end) a reflector solves.
+using SolvedRuns = std::function<std::vector<std::pair<uint32_t, uint32_t>>(const PlannedReflector&)>;
+// Records the solves of the reflectors that solve now and `which` selects,
+// with `flags` (SPEC_SOLVER_WARM_*) added to their parameters.
+using SolveWhere =
+    std::function<void(const std::function<bool(const PlannedReflector&)>& which, uint32_t flags)>;
+
+// After the first solve of every reflector that is not a later patch (its
+// writes made visible): the starts, the later patches' solves, then the
+// filters, each step after a barrier, and a barrier after the last (for
+// results to world). Nothing when no reflector is split.
+void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& context, const FramePlan& plan,
+                       const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs,
+                       const SolveWhere& solveWhere);
+
+// Inside the reflected-scene rendering, with the draw sets and push constant
+// bound, in place of the full-screen mask from ids: the reflector's other
+// patches' depth, the patch's triangles where the id is the reflector's
+// (stencil 1 where the patch is the frontmost surface), then the depth
+// cleared for the reflected scene.
+void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& context, const PlannedReflector& x,
+                            VkExtent2D extent);
+
+}  // namespace spec::reflection::api

@@ -1,0 +1,161 @@
+#include "reflection/api/reflector_patches.h"
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <string>
+
+#include "reflection/api/api_errors.h"
+
+namespace spec::reflection::api {
+namespace {
+
+// A concave region smaller than this is left in patch 0: a few triangles'
+// second reflection is a speck, not worth a solve of every vertex.
+constexpr uint32_t kMinPatchTriangles = 8;
+// An edge is concave when its normals converge at a curvature above this
+// over the mesh's size (a curvature radius of 50 sizes is flat).
+constexpr float kConcaveCurvature = 0.02f;
+
+glm::vec3 position(const float* p, uint32_t v) { return {p[3 * v], p[3 * v + 1], p[3 * v + 2]}; }
+
+// Union-find over triangles sharing a vertex.
+uint32_t root(std::vector<uint32_t>& parent, uint32_t x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+}  // namespace
+
+PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const uint32_t* indices,
+                            uint32_t indexCount, float size) {
+  const uint32_t triangles = indexCount / 3;
+  std::vector<glm::vec3> normals(vertexCount, glm::vec3(0.0f));
+  for (uint32_t t = 0; t < triangles; ++t) {
+    const uint32_t* i = indices + 3 * t;
+    const glm::vec3 a = position(positions, i[0]), b = position(positions, i[1]), c = position(positions, i[2]);
+    const glm::vec3 n = glm::cross(b - a, c - a);  // area-weighted
+    for (int k = 0; k < 3; ++k) normals[i[k]] += n;
+  }
+  for (glm::vec3& n : normals) {
+    const float length = glm::length(n);
+    n = length > 0.0f ? n / length : glm::vec3(0.0f);
+  }
+  const float threshold = kConcaveCurvature / size;
+  std::vector<uint8_t> concave(triangles, 0);
+  for (uint32_t t = 0; t < triangles; ++t) {
+    const uint32_t* i = indices + 3 * t;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t u = i[k], v = i[(k + 1) % 3];
+      const glm::vec3 along = position(positions, v) - position(positions, u);
+      const float squared = glm::dot(along, along);
+      // dot(dn, dp) / |dp|^2: the normal curvature along the edge, negative
+      // where the normals converge (the surface curves inwards).
+      if (squared > 0.0f && glm::dot(normals[v] - normals[u], along) < -threshold * squared) concave[t] = 1;
+    }
+  }
+  // Connected regions of one class (sharing a vertex).
+  std::vector<uint32_t> parent(triangles);
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::vector<uint32_t> firstAtVertex(2 * size_t(vertexCount), UINT32_MAX);  // per class
+  for (uint32_t t = 0; t < triangles; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      uint32_t& first = firstAtVertex[2 * size_t(indices[3 * t + k]) + concave[t]];
+      if (first == UINT32_MAX) first = t;
+      else parent[root(parent, t)] = root(parent, first);
+    }
+  }
+  std::vector<uint32_t> regionSize(triangles, 0);
+  for (uint32_t t = 0; t < triangles; ++t) ++regionSize[root(parent, t)];
+  std::vector<uint32_t> regions;
+  for (uint32_t t = 0; t < triangles; ++t)
+    if (root(parent, t) == t && regionSize[t] >= kMinPatchTriangles) regions.push_back(t);
+  std::sort(regions.begin(), regions.end(), [&](uint32_t a, uint32_t b) {
+    return regionSize[a] != regionSize[b] ? regionSize[a] > regionSize[b] : a < b;
+  });
+  if (regions.size() > kMaxPatches) regions.resize(kMaxPatches);
+
+  PatchSplit split;
+  split.count = std::max<uint32_t>(uint32_t(regions.size()), 1);
+  // The largest region is patch 0; what is left (small regions) joins it.
+  split.patchOfTriangle.assign(triangles, 0);
+  for (uint32_t t = 0; t < triangles; ++t) {
+    const auto found = std::find(regions.begin(), regions.end(), root(parent, t));
+    if (found != regions.end()) split.patchOfTriangle[t] = uint32_t(found - regions.begin());
+  }
+  split.order.resize(triangles);
+  std::iota(split.order.begin(), split.order.end(), 0u);
+  std::stable_sort(split.order.begin(), split.order.end(), [&](uint32_t a, uint32_t b) {
+    return split.patchOfTriangle[a] < split.patchOfTriangle[b];
+  });
+  split.firstTriangle.assign(split.count, 0);
+  split.triangleCount.assign(split.count, 0);
+  for (uint32_t t = 0; t < triangles; ++t) ++split.triangleCount[split.patchOfTriangle[t]];
+  for (uint32_t k = 1; k < split.count; ++k)
+    split.firstTriangle[k] = split.firstTriangle[k - 1] + split.triangleCount[k - 1];
+  // Candidates: triangle centres spread evenly through each patch's list.
+  split.candidates.assign(size_t(2) * kPatchCandidates * split.count, glm::vec4(0.0f));
+  for (uint32_t k = 0; k < split.count; ++k) {
+    for (uint32_t j = 0; j < kPatchCandidates; ++j) {
+      const uint32_t n = split.triangleCount[k];
+      const uint32_t t = split.order[split.firstTriangle[k] + uint32_t(uint64_t(j) * n / kPatchCandidates)];
+      const uint32_t* i = indices + 3 * t;
+      const glm::vec3 centre =
+          (position(positions, i[0]) + position(positions, i[1]) + position(positions, i[2])) / 3.0f;
+      const glm::vec3 normal = glm::normalize(normals[i[0]] + normals[i[1]] + normals[i[2]]);
+      split.candidates[2 * (k * kPatchCandidates + j)] = glm::vec4(centre, float(k));
+      split.candidates[2 * (k * kPatchCandidates + j) + 1] = glm::vec4(normal, 0.0f);
+    }
+  }
+  return split;
+}
+
+std::shared_ptr<ReflectorPatches> createPatches(SpecularContext_T& c, const SpecularMesh_T& mesh,
+                                                const uint32_t* indices, const PatchSplit& split) {
+  const VkDevice device = c.gpu.device;
+  std::shared_ptr<ReflectorPatches> patches(new ReflectorPatches, [device](ReflectorPatches* p) {
+    destroyPatches(device, *p);
+    delete p;
+  });
+  patches->source = &mesh;
+  patches->count = split.count;
+  patches->firstTriangle = split.firstTriangle;
+  patches->triangleCount = split.triangleCount;
+  patches->cpuCandidates = split.candidates;
+  const uint32_t triangles = uint32_t(split.order.size());
+  const VkDeviceSize indexBytes = VkDeviceSize(triangles) * 3 * sizeof(uint32_t);
+  const VkDeviceSize candidateBytes = split.candidates.size() * sizeof(glm::vec4);
+  const VkDeviceSize patchBytes = std::max<VkDeviceSize>(triangles, 1) * sizeof(uint32_t);
+  allocating("the mesh reflector's patch buffers (" +
+                   std::to_string(indexBytes + candidateBytes + patchBytes) + " bytes)",
+               [&] {
+                 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+                 patches->indices = gpu::createBuffer(c.gpu, indexBytes, kStorage, gpu::MemoryDomain::Upload);
+                 patches->candidates =
+                     gpu::createBuffer(c.gpu, candidateBytes, kStorage, gpu::MemoryDomain::Upload);
+                 patches->patchOfTriangle =
+                     gpu::createBuffer(c.gpu, patchBytes, kStorage, gpu::MemoryDomain::Upload);
+               });
+  auto* sorted = static_cast<uint32_t*>(patches->indices.mapped);
+  for (uint32_t j = 0; j < triangles; ++j)
+    for (int k = 0; k < 3; ++k) sorted[3 * j + k] = indices[3 * split.order[j] + k] + mesh.desc.firstVertex;
+  std::memcpy(patches->candidates.mapped, split.candidates.data(), candidateBytes);
+  std::memset(patches->patchOfTriangle.mapped, 0, patchBytes);
+  std::memcpy(patches->patchOfTriangle.mapped, split.patchOfTriangle.data(), triangles * sizeof(uint32_t));
+  patches->sorted.owner = mesh.owner;
+  patches->sorted.desc = mesh.desc;
+  patches->sorted.desc.indexBuffer = patches->indices.buffer;
+  patches->sorted.desc.indexOffset = 0;
+  patches->sorted.desc.indexType = VK_INDEX_TYPE_UINT32;
+  return patches;
+}
+
+void destroyPatches(VkDevice device, ReflectorPatches& p) {
+  for (gpu::Buffer* b : {&p.indices, &p.candidates, &p.patchOfTriangle})
+    if (b->buffer) gpu::destroyBuffer(device, *b);
+  if (p.layers) vkDestroyImageView(device, p.layers, p.cube.source.callbacks);
+  if (p.cube.image) gpu::destroyImage(device, p.cube);
+  p.layers = VK_NULL_HANDLE;
+}
+
+}  // namespace spec::reflection::api

@@ -1,0 +1,71 @@
+#pragma once
+// Several reflections per vertex on a star-shaped mesh reflector that is not
+// convex (SpecularContextDesc::severalReflections): the mesh is split at
+// creation into patches of one curvature class, the convex (and flat) part
+// and each connected region where the surface curves inwards along some
+// direction (a teapot lid's neck, the crease where the lid meets its ring).
+// A vertex reflects at most once in each; the frame solves and draws each
+// patch as its own internal reflector (patch_pass.h). Internal to
+// reflection/api.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/gpu/buffer.h"
+#include "engine/gpu/image.h"
+#include "reflection/api/api_state.h"
+
+namespace spec::reflection::api {
+
+// At most this many patches (the patch cube stores one bit per patch).
+constexpr uint32_t kMaxPatches = 8;
+// Start candidates kept per patch (spread over its triangles).
+constexpr uint32_t kPatchCandidates = 64;
+
+// The CPU split of a mesh (indices relative to its first vertex).
+struct PatchSplit {
+  uint32_t count = 1;                      // 1: one patch, nothing to split
+  std::vector<uint32_t> patchOfTriangle;   // per triangle
+  std::vector<uint32_t> firstTriangle;     // per patch, in the patch order
+  std::vector<uint32_t> triangleCount;     // per patch
+  std::vector<uint32_t> order;             // triangles sorted by patch
+  // kPatchCandidates per patch: (P, patch) then (n, 0), object space.
+  std::vector<glm::vec4> candidates;
+};
+
+// Classifies each triangle by the normal curvature along its edges, from
+// area-weighted vertex normals of `positions` (float3 per vertex): a triangle
+// with an edge whose normals converge by more than a curvature radius of 50
+// times `size` is concave, else convex (or flat). The connected regions of
+// one class with at least 8 triangles become the patches, the largest first
+// (at most kMaxPatches); the rest joins patch 0.
+PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const uint32_t* indices,
+                            uint32_t indexCount, float size);
+
+// A split shape's GPU side.
+struct ReflectorPatches {
+  const SpecularMesh_T* source = nullptr;  // the mesh split
+  uint32_t count = 1;
+  std::vector<uint32_t> firstTriangle, triangleCount;
+  // The mesh with its triangles in patch order (the host's streams, the
+  // module's UINT32 index buffer): the mask of patch k draws its range.
+  SpecularMesh_T sorted;
+  gpu::Buffer indices;        // Upload: the sorted index list
+  gpu::Buffer candidates;     // Upload: PatchSplit::candidates
+  std::vector<glm::vec4> cpuCandidates;  // the same
+  gpu::Buffer patchOfTriangle;  // Upload: read by the cube-map build
+  // Per texel of the reflector's cube map, 1 << the patch of the surface
+  // there (R32_UINT, written by the build, GENERAL for storage reads).
+  gpu::Image cube;
+  VkImageView layers = VK_NULL_HANDLE;  // its 2D-array view
+};
+
+// Creates the GPU side of `split` for `mesh` (its CPU indices relative to
+// its first vertex).
+std::shared_ptr<ReflectorPatches> createPatches(SpecularContext_T& context, const SpecularMesh_T& mesh,
+                                                const uint32_t* indices, const PatchSplit& split);
+void destroyPatches(VkDevice device, ReflectorPatches& patches);
+
+}  // namespace spec::reflection::api

@@ -1,0 +1,144 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Several reflections per vertex (reflection/api/patch_pass.h), in the
+// reflector's own space, one invocation per vertex of a solved range:
+// mode 0 (the patches after the first, after patch 0's solve) writes the
+// start of the patch's solve as a warm start (status converged, its direction
+// in reserved0/1, the vertex's motion 0), or skips a vertex that cannot
+// reflect there; mode 1 turns an answer whose point is not on the patch, and
+// a skipped vertex, into no reflection.
+layout(local_size_x = 64) in;
+
+// The solver's header for its types and octahedral map (nothing here samples r).
+#define SPEC_REFLECTOR_PARAM
+#define SPEC_REFLECTOR_ARG
+vec4 sampleReflectorCube(vec3 d) { return vec4(1.0f, 0.0f, 0.0f, 0.0f); }
+#include "shared/solver.h"
+
+layout(push_constant) uniform Push {
+  vec4 eye;     // xyz: E
+  vec4 origin;  // xyz: O
+  uint first;   // the range of vertices
+  uint end;
+  uint patchIndex;
+  uint mode;
+  uint candidateFirst;
+  uint candidateCount;
+  uint faceSize;  // of the patch cube
+  uint unused;
+} push;
+
+layout(std430, set = 0, binding = 0) buffer Local { vec4 local[]; };
+layout(std430, set = 0, binding = 1) buffer Results { SolverResult results[]; };
+// Per candidate: (P, patch), (n, 0).
+layout(std430, set = 0, binding = 2) readonly buffer Candidates { vec4 candidates[]; };
+layout(set = 0, binding = 3, r32ui) uniform readonly uimage2DArray patchCube;
+// The answers of patch 0's solve (before its filter), for the other patches' starts.
+layout(std430, set = 0, binding = 4) readonly buffer FirstPatch { SolverResult firstPatch[]; };
+
+#include "solver_warm_start.glsl"
+
+// The face and texel of direction d, as the cube build's faceDirection.
+ivec3 cubeTexel(vec3 d) {
+  vec3 a = abs(d);
+  uint face;
+  float sc, tc, major;
+  if (a.x >= a.y && a.x >= a.z) {
+    face = d.x > 0.0 ? 0u : 1u;
+    major = a.x;
+    sc = d.x > 0.0 ? -d.z : d.z;
+    tc = -d.y;
+  } else if (a.y >= a.z) {
+    face = d.y > 0.0 ? 2u : 3u;
+    major = a.y;
+    sc = d.x;
+    tc = d.y > 0.0 ? d.z : -d.z;
+  } else {
+    face = d.z > 0.0 ? 4u : 5u;
+    major = a.z;
+    sc = d.z > 0.0 ? d.x : -d.x;
+    tc = -d.y;
+  }
+  float size = float(push.faceSize);
+  vec2 st = (vec2(sc, tc) / major + 1.0) * 0.5 * size;
+  return ivec3(clamp(ivec2(st), ivec2(0), ivec2(int(push.faceSize) - 1)), int(face));
+}
+
+// The patches at d, within `reach` texels (in the same face).
+uint patchesNear(vec3 d, int reach) {
+  ivec3 t = cubeTexel(d);
+  uint bits = 0u;
+  int last = int(push.faceSize) - 1;
+  for (int y = -reach; y <= reach; ++y)
+    for (int x = -reach; x <= reach; ++x)
+      bits |= imageLoad(patchCube, ivec3(clamp(t.xy + ivec2(x, y), ivec2(0), ivec2(last)), t.z)).r;
+  return bits;
+}
+
+// The cosine between a candidate's normal and the half vector of E and V
+// below which the vertex has no reflection on the patch to look for: 25
+// degrees, more than the normals turn between neighbouring candidates on the
+// teapot's patches.
+const float kSkipBelow = 0.906;
+
+void main() {
+  uint i = push.first + gl_GlobalInvocationID.x;
+  if (i >= push.end) return;
+  vec3 o = push.origin.xyz;
+  uint bit = 1u << push.patchIndex;
+  if (push.mode == 1u) {
+    if (isnan(local[i].x)) {  // skipped by the start: its position back, no reflection
+      local[i] = vec4(local[i].w, local[i].yz, 0.0);
+      results[i].status = SPEC_SOLVER_NO_REFLECTION;
+      return;
+    }
+    SolverResult r = results[i];
+    bool answered = r.status == SPEC_SOLVER_CONVERGED || r.status == SPEC_SOLVER_MAX_ITERATIONS ||
+                    r.status == SPEC_SOLVER_UNSTABLE;
+    vec3 fromO = r.pointLength.xyz - o;
+    if (answered && dot(fromO, fromO) > 0.0 && (patchesNear(normalize(fromO), 1) & bit) == 0u)
+      results[i].status = SPEC_SOLVER_NO_REFLECTION;
+    return;
+  }
+  vec3 v = local[i].xyz;
+  vec3 e = push.eye.xyz;
+  // Patch 0's answer (from the solver's arc start) where it lies on this patch.
+  SolverResult first = firstPatch[i];
+  vec3 firstFromO = first.pointLength.xyz - o;
+  if ((first.status == SPEC_SOLVER_CONVERGED || first.status == SPEC_SOLVER_MAX_ITERATIONS) &&
+      dot(firstFromO, firstFromO) > 0.0 && (patchesNear(normalize(firstFromO), 0) & bit) != 0u) {
+    vec2 oct = octahedralEncode(normalize(firstFromO));
+    results[i].status = SPEC_SOLVER_CONVERGED;
+    results[i].reserved0 = floatBitsToUint(oct.x);
+    results[i].reserved1 = floatBitsToUint(oct.y);
+    local[i].w = 0.0;
+    return;
+  }
+  // Else the candidate whose normal is nearest the half vector of E and V.
+  float best = -2.0;
+  vec3 start = vec3(0.0);
+  for (uint c = 0u; c < push.candidateCount; ++c) {
+    vec3 p = candidates[2u * (push.candidateFirst + c)].xyz;
+    vec3 n = candidates[2u * (push.candidateFirst + c) + 1u].xyz;
+    vec3 toE = normalize(e - p);
+    vec3 toV = normalize(v - p);
+    if (dot(n, toE) <= 0.0 || dot(n, toV) <= 0.0) continue;
+    float score = dot(normalize(toE + toV), n);
+    if (score > best) {
+      best = score;
+      start = p;
+    }
+  }
+  if (best < kSkipBelow) {
+    // No candidate's normal is near a mirror direction: the solver turns a
+    // vertex with a NaN coordinate away at once (invalid input); its x waits
+    // in w for the filter to put back.
+    local[i] = vec4(uintBitsToFloat(0x7fc00000u), v.yz, v.x);
+    return;
+  }
+  vec2 oct = octahedralEncode(normalize(start - o));
+  results[i].status = SPEC_SOLVER_CONVERGED;
+  results[i].reserved0 = floatBitsToUint(oct.x);
+  results[i].reserved1 = floatBitsToUint(oct.y);
+  local[i].w = 0.0;
+}

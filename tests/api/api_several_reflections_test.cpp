@@ -1,0 +1,118 @@
+// Several reflections per vertex (SpecularContextDesc::severalReflections): a
+// star-shaped mesh reflector that is not convex is split into patches of one
+// curvature class, each solved, masked and composited on its own. The teapot
+// body's split finds its lid's dome, neck and crease apart from the body; a
+// convex mesh stays whole; and the teapot's picture, its lid above all,
+// comes closer to the Embree reference than with one reflection per vertex.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "engine/scene/procedural.h"
+#include "reflection/api/reflector_patches.h"
+#include "tests/api/api_test_host.h"
+#include "tests/passes/passes_scenes.h"
+#include "tests/support/gpu_test.h"
+
+namespace spec::api_test {
+namespace {
+
+reflection::api::PatchSplit split(const scene::Mesh& mesh) {
+  std::vector<float> positions;
+  float size = 0.0f;
+  for (const scene::Vertex& v : mesh.vertices) {
+    positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
+    size = std::max(size, glm::length(v.position));
+  }
+  return reflection::api::splitIntoPatches(positions.data(), uint32_t(mesh.vertices.size()),
+                                           mesh.indices.data(), uint32_t(mesh.indices.size()), size);
+}
+
+// The lowest and highest y of patch k's vertices, and its largest distance from the axis.
+struct PatchExtent {
+  float minY = 1e9f, maxY = -1e9f, maxRadius = 0.0f;
+};
+
+PatchExtent extent(const scene::Mesh& mesh, const reflection::api::PatchSplit& s, uint32_t k) {
+  PatchExtent e;
+  for (uint32_t j = 0; j < s.triangleCount[k]; ++j) {
+    const uint32_t t = s.order[s.firstTriangle[k] + j];
+    for (int c = 0; c < 3; ++c) {
+      const glm::vec3 p = mesh.vertices[mesh.indices[3 * t + c]].position;
+      e.minY = std::min(e.minY, p.y);
+      e.maxY = std::max(e.maxY, p.y);
+      e.maxRadius = std::max(e.maxRadius, std::sqrt(p.x * p.x + p.z * p.z));
+    }
+  }
+  return e;
+}
+
+TEST(ReflectorPatches, TheTeapotLidsDomeNeckAndCreaseArePatchesOfTheirOwn) {
+  const scene::Mesh body = scene::makeTeapot(12).body;
+  const reflection::api::PatchSplit s = split(body);
+  ASSERT_GE(s.count, 4u);
+  uint32_t total = 0;
+  for (uint32_t k = 0; k < s.count; ++k) total += s.triangleCount[k];
+  EXPECT_EQ(total, body.indices.size() / 3);
+  // Newell's units: the lid's neck (concave) runs from radius 0.2 at y 2.7
+  // down to about 0.77 at y 2.56, its dome (convex) on to 1.3 at y 2.4; the
+  // crease at radius 1.3, y 2.4, is where the lid meets the flat ring.
+  bool neck = false, dome = false, crease = false;
+  for (uint32_t k = 1; k < s.count; ++k) {
+    const PatchExtent e = extent(body, s, k);
+    std::printf("patch %u: %u triangles, y %.3f..%.3f, radius up to %.3f\n", k, s.triangleCount[k], e.minY,
+                e.maxY, e.maxRadius);
+    neck = neck || (e.minY > 2.5f && e.maxRadius > 0.5f && e.maxRadius < 0.9f);
+    dome = dome || (e.minY > 2.39f && e.maxY > 2.5f && e.maxY < 2.6f && e.maxRadius > 1.2f);
+    crease = crease || (e.minY > 2.39f && e.maxY < 2.45f && e.maxRadius > 1.2f && e.maxRadius < 1.35f);
+  }
+  EXPECT_TRUE(neck);
+  EXPECT_TRUE(dome);
+  EXPECT_TRUE(crease);
+  // Patch 0 is the body's convex side, the largest.
+  const PatchExtent main = extent(body, s, 0);
+  EXPECT_LT(main.minY, 1.0f);
+  EXPECT_GT(main.maxRadius, 1.9f);
+}
+
+TEST(ReflectorPatches, AConvexMeshStaysOnePatch) {
+  EXPECT_EQ(split(scene::makeUvSphere(1.0f, 64, 32)).count, 1u);
+}
+
+constexpr uint32_t kSize = 160;
+constexpr uint32_t kBody = 1;  // teapotScene: floor, body, spout, handle, knob, ball, box
+
+class ApiSeveralReflectionsTest : public spec::testing::GpuTest {};
+
+TEST_F(ApiSeveralReflectionsTest, TheTeapotComesCloserToTheReferenceWithEveryReflection) {
+  passes_test::TestScene t = passes_test::teapotScene();
+  // From above, where the lid (at 1.08 m, radius 0.52 m on a body 1.26 m
+  // high) takes a third of the teapot's pixels.
+  t.camera.eye = {0.3f, 3.0f, 1.8f};
+  t.camera.target = {0.0f, 1.0f, 0.0f};
+  t.camera.yfovDegrees = 30.0f;
+  const reference::ReferenceResult expected = referenceOf(t.scene, t.camera, kSize);
+  image::CompareResult error[2];
+  for (int all = 0; all < 2; ++all) {
+    host::RenderHostOptions options;
+    options.severalReflections = all == 1;
+    TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+    const Frame frame = renderFrame(ctx(), commandPool(), host, t.camera);
+    const image::Mask body = both(idMask(frame.instanceIds, kBody, kSize), idMask(expected.instanceIds, kBody, kSize));
+    error[all] = compareOn(frame.image, expected.image, body);
+    std::printf("teapot, %s: mean %.5f over %llu pixels\n", all ? "every reflection" : "one reflection",
+                error[all].meanAbsError, static_cast<unsigned long long>(error[all].pixelCount));
+    destroyTestHost(device(), host);
+  }
+  // Measured on lavapipe at 160x160: 0.0435 with one reflection per vertex
+  // (the lid's dome, neck and crease drawn with the body's reflection or
+  // none), 0.0116 with every reflection.
+  EXPECT_GT(error[1].pixelCount, 10000u);
+  EXPECT_LT(error[1].meanAbsError, 0.02);
+  EXPECT_LT(error[1].meanAbsError, 0.5 * error[0].meanAbsError);
+}
+
+}  // namespace
+}  // namespace spec::api_test
