@@ -410,18 +410,20 @@ typedef struct SpecularContextDesc {
   /* Fields added in version 0.4 (zero for an older host: one reflection per
    * vertex). */
 
-  /* VK_TRUE: a mesh reflector that is star-shaped but not convex (a teapot's
-   * lid, neck and ring) shows every visible reflection of a vertex, not one.
-   * At specularCreateReflectorShape its triangles are split into patches: the
-   * convex and flat part, and each connected region of at least 8 triangles
-   * where the surface curves inwards (up to 7, the largest). Each frame every
-   * patch is solved on its own (from the start in it that is closest to a
-   * mirror direction, an answer outside it being no reflection), masked to
-   * its own pixels and composited, as if it were a reflector of its own: its
-   * solve, reflected-scene draw and edge pass are repeated per patch. A
-   * frame's SpecularReflector::mesh other than the shape's is drawn as one
-   * patch.
-   * specularCmdCopySolverResults copies the first patch's answers. */
+  /* VK_TRUE: a mesh reflector seen from outside that is star-shaped but not
+   * convex (a teapot's lid: dome, neck) shows a vertex's reflection in each of
+   * its patches, not one in all. At specularCreateReflectorShape its
+   * triangles are split into patches: each connected region where the surface
+   * is convex (or flat), or curves inwards, of at least 8 triangles (up to
+   * 8, the largest; the rest joins the largest). Each frame every patch
+   * that may face the eye is solved on its own (the largest from the usual
+   * start, the others from where the largest's answer lies on them or from
+   * their point nearest to a mirror direction; an answer outside the patch is
+   * no reflection), masked to its own pixels and composited, as if it were a
+   * reflector of its own: the solve, edge pass and reflected-scene draw are
+   * repeated per patch (on the built-in teapot about 2.6 times the frame). A
+   * frame's SpecularReflector::mesh other than the shape's is one patch.
+   * specularCmdCopySolverResults copies the largest patch's answers. */
   VkBool32 severalReflections;
 } SpecularContextDesc;
 

@@ -144,7 +144,7 @@ bool mayFaceTheEye(const ReflectorPatches& patches, uint32_t k, const glm::vec3&
   for (uint32_t j = 0; j < kPatchCandidates; ++j) {
     const glm::vec3 p(patches.cpuCandidates[2 * (k * kPatchCandidates + j)]);
     const glm::vec3 n(patches.cpuCandidates[2 * (k * kPatchCandidates + j) + 1]);
-    if (glm::dot(n, glm::normalize(eye - p)) > -0.3f) return true;
+    if (glm::dot(n, glm::normalize(eye - p)) > -0.1f) return true;
   }
   return false;
 }

@@ -1,9 +1,9 @@
 #pragma once
 // Several reflections per vertex on a star-shaped mesh reflector that is not
 // convex (SpecularContextDesc::severalReflections): the mesh is split at
-// creation into patches of one curvature class, the convex (and flat) part
-// and each connected region where the surface curves inwards along some
-// direction (a teapot lid's neck, the crease where the lid meets its ring).
+// creation into patches, the connected regions of one curvature class:
+// convex (or flat), or curving inwards along some direction (a teapot's body,
+// its lid's dome, the lid's neck, the crease where the lid meets its ring).
 // A vertex reflects at most once in each; the frame solves and draws each
 // patch as its own internal reflector (patch_pass.h). Internal to
 // reflection/api.

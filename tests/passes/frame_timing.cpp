@@ -7,7 +7,8 @@
 // <method>.png and iterations.png (the figure-3c image) there. Last, the
 // exact method with the paper's edges (vertices only), clipped, and clipped
 // and refined (the default), frames taken in turn, with the median ratio of
-// their wall times and what the edge pass did.
+// their wall times and what the edge pass did; and so one reflection per
+// vertex against every reflection (severalReflections).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -30,30 +31,27 @@ double median(std::vector<double> values) {
   return values.empty() ? 0.0 : values[values.size() / 2];
 }
 
-// The exact frame with the paper's edges (SPECULAR_EDGES_VERTICES), clipped,
-// and clipped and refined (the default), in turn, so that all see the same
-// machine load.
-void compareEdges(const spec::gpu::Context& ctx, VkCommandPool pool, const spec::scene::Scene& scene,
-                  const spec::scene::Camera& camera, uint32_t size, int runs) {
+// Variants of the exact frame, in turn, so that all see the same machine
+// load: wall time, the compaction or edge pass, the ratio to the first.
+struct ExactVariant {
+  const char* name;
+  spec::reflection::ReflectionRenderOptions options;
+};
+
+void compareVariants(const spec::gpu::Context& ctx, VkCommandPool pool, const spec::scene::Scene& scene,
+                     const spec::scene::Camera& camera, int runs, const std::vector<ExactVariant>& variants) {
   using namespace spec;
-  constexpr int kModes = 3;
-  const SpecularEdges modes[kModes] = {SPECULAR_EDGES_VERTICES, SPECULAR_EDGES_CLIP,
-                                       SPECULAR_EDGES_CLIP_AND_REFINE};
-  const char* names[kModes] = {"vertices only", "clipped", "clipped and refined"};
-  reflection::ReflectionRenderer renderers[kModes];
-  for (int m = 0; m < kModes; ++m) {
-    reflection::ReflectionRenderOptions options;
-    options.width = options.height = size;
-    options.edges = modes[m];
-    options.keepSolverResults = m > 0;  // the edge statistics come with the results
-    renderers[m] = reflection::createReflectionRenderer(ctx, pool, scene, options);
+  const size_t n = variants.size();
+  std::vector<reflection::ReflectionRenderer> renderers(n);
+  for (size_t m = 0; m < n; ++m) {
+    renderers[m] = reflection::createReflectionRenderer(ctx, pool, scene, variants[m].options);
     reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);  // warm-up
   }
-  std::vector<double> wall[kModes], compact[kModes], ratios[kModes];
-  SpecularEdgeStats stats[kModes] = {};
+  std::vector<std::vector<double>> wall(n), compact(n), ratios(n);
+  std::vector<SpecularEdgeStats> stats(n);
   for (int run = 0; run < runs; ++run) {
-    double frameWall[kModes] = {};
-    for (int m = 0; m < kModes; ++m) {
+    std::vector<double> frameWall(n);
+    for (size_t m = 0; m < n; ++m) {
       const reflection::ReflectionFrame frame =
           reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);
       frameWall[m] = frame.wallMilliseconds;
@@ -62,19 +60,36 @@ void compareEdges(const spec::gpu::Context& ctx, VkCommandPool pool, const spec:
         if (pass.name == "compact") compact[m].push_back(pass.milliseconds);
       if (!frame.solves.empty()) stats[m] = frame.solves[0].edges;
     }
-    for (int m = 0; m < kModes; ++m) ratios[m].push_back(frameWall[m] / frameWall[0]);
+    for (size_t m = 0; m < n; ++m) ratios[m].push_back(frameWall[m] / frameWall[0]);
   }
-  for (int m = 0; m < kModes; ++m) {
-    std::printf("exact, %s: wall %.2f ms, compaction or edge pass %.2f ms, ratio to vertices only "
-                "%.3f (median of per-run ratios)",
-                names[m], median(wall[m]), median(compact[m]), median(ratios[m]));
-    if (m > 0)
+  for (size_t m = 0; m < n; ++m) {
+    std::printf("exact, %s: wall %.2f ms, compaction or edge pass %.2f ms, ratio to %s %.3f (median of "
+                "per-run ratios)",
+                variants[m].name, median(wall[m]), median(compact[m]), variants[0].name, median(ratios[m]));
+    if (stats[m].trianglesListed > 0)
       std::printf("; %u triangles listed, %u refined, %u clipped, %u pieces drawn",
                   stats[m].trianglesListed, stats[m].trianglesRefined, stats[m].trianglesClipped,
                   stats[m].extraTriangles);
     std::printf("\n");
   }
   for (reflection::ReflectionRenderer& r : renderers) reflection::destroyReflectionRenderer(ctx.device, r);
+}
+
+// The exact frame with the paper's edges (SPECULAR_EDGES_VERTICES), clipped,
+// and clipped and refined (the default); then with one reflection per vertex
+// and with every reflection (severalReflections).
+void compareExactVariants(const spec::gpu::Context& ctx, VkCommandPool pool, const spec::scene::Scene& scene,
+                          const spec::scene::Camera& camera, uint32_t size, int runs) {
+  spec::reflection::ReflectionRenderOptions base;
+  base.width = base.height = size;
+  std::vector<ExactVariant> edges = {{"vertices only", base}, {"clipped", base}, {"clipped and refined", base}};
+  edges[0].options.edges = SPECULAR_EDGES_VERTICES;
+  edges[0].options.keepSolverResults = false;  // the edge statistics come with the results
+  edges[1].options.edges = SPECULAR_EDGES_CLIP;
+  compareVariants(ctx, pool, scene, camera, runs, edges);
+  std::vector<ExactVariant> reflections = {{"one reflection per vertex", base}, {"every reflection", base}};
+  reflections[1].options.severalReflections = true;
+  compareVariants(ctx, pool, scene, camera, runs, reflections);
 }
 
 }  // namespace
@@ -156,7 +171,7 @@ int main(int argc, char** argv) {
       }
     }
     reflection::destroyReflectionRenderer(ctx.device, renderer);
-    compareEdges(ctx, pool, scene, camera, size, runs);
+    compareExactVariants(ctx, pool, scene, camera, size, runs);
     vkDestroyCommandPool(ctx.device, pool, nullptr);
     gpu::destroyContext(ctx);
     return 0;
