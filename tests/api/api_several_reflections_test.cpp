@@ -2,8 +2,9 @@
 // star-shaped mesh reflector that is not convex is split into patches of one
 // curvature class, each solved, masked and composited on its own. The teapot
 // body's split finds its lid's dome, neck and crease apart from the body; a
-// convex mesh stays whole; and the teapot's picture, its lid above all,
-// comes closer to the Embree reference than with one reflection per vertex.
+// convex mesh stays whole; the teapot's picture, its lid above all, comes
+// closer to the Embree reference than with one reflection per vertex; and
+// temporal reuse treats the patches as their one reflector.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -112,6 +113,42 @@ TEST_F(ApiSeveralReflectionsTest, TheTeapotComesCloserToTheReferenceWithEveryRef
   EXPECT_GT(error[1].pixelCount, 10000u);
   EXPECT_LT(error[1].meanAbsError, 0.02);
   EXPECT_LT(error[1].meanAbsError, 0.5 * error[0].meanAbsError);
+}
+
+// With temporal reuse on, the patches count as their reflector: a static
+// frame reuses them all (one reused reflector, the same picture), and a moved
+// camera solves them again, warm started, as close to its reference.
+TEST_F(ApiSeveralReflectionsTest, PatchesAreReusedAndWarmStartedWithTheirReflector) {
+  passes_test::TestScene t = passes_test::teapotScene();
+  t.camera.eye = {0.3f, 3.0f, 1.8f};
+  t.camera.target = {0.0f, 1.0f, 0.0f};
+  t.camera.yfovDegrees = 30.0f;
+  host::RenderHostOptions options;
+  options.severalReflections = true;
+  options.warmStart = true;
+  options.reuseStaticSolutions = true;
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  const Frame first = renderFrame(ctx(), commandPool(), host, t.camera);
+  EXPECT_EQ(host.host.lastStats.reflectorsOnScreen, 1u);
+  EXPECT_EQ(host.host.lastStats.solvedReflectors, 1u);
+  const Frame again = renderFrame(ctx(), commandPool(), host, t.camera);
+  EXPECT_EQ(host.host.lastStats.reusedReflectors, 1u);
+  EXPECT_EQ(host.host.lastStats.solvedVertices, 0u);
+  const image::Mask body = idMask(first.instanceIds, kBody, kSize);
+  EXPECT_LT(compareOn(again.image, first.image, body).meanAbsError, 1e-4);
+
+  scene::Camera moved = t.camera;
+  moved.eye += glm::vec3(0.02f, 0.0f, 0.0f);
+  const Frame warm = renderFrame(ctx(), commandPool(), host, moved);
+  EXPECT_EQ(host.host.lastStats.solvedReflectors, 1u);
+  EXPECT_EQ(host.host.lastStats.warmStartedReflectors, 1u);
+  const reference::ReferenceResult expected = referenceOf(t.scene, moved, kSize);
+  const image::Mask movedBody =
+      both(idMask(warm.instanceIds, kBody, kSize), idMask(expected.instanceIds, kBody, kSize));
+  const image::CompareResult error = compareOn(warm.image, expected.image, movedBody);
+  std::printf("moved camera, warm started: mean %.5f\n", error.meanAbsError);
+  EXPECT_LT(error.meanAbsError, 0.02);
+  destroyTestHost(device(), host);
 }
 
 }  // namespace
