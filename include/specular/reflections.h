@@ -421,7 +421,7 @@ typedef struct SpecularContextDesc {
    * their point nearest to a mirror direction; an answer outside the patch is
    * no reflection), masked to its own pixels and composited, as if it were a
    * reflector of its own: the solve, edge pass and reflected-scene draw are
-   * repeated per patch (on the built-in teapot about 2.6 times the frame). A
+   * repeated per patch (on the built-in teapot about 2.3 times the frame). A
    * frame's SpecularReflector::mesh other than the shape's is one patch.
    * specularCmdCopySolverResults copies the largest patch's answers. */
   VkBool32 severalReflections;

@@ -75,9 +75,12 @@ class Recorder {
         recordOwnShadows(cmd_, c_, plan_, slot_);
         recorded("own shadows");
       }
+      const SpecularReflector* lastBackFaces = nullptr;
       for (const PlannedReflector& x : plan_.reflectors) {
         if (!x.onScreen) continue;
-        backFaces(x);
+        // A reflector's later patches (patch_pass.h) reuse its back faces.
+        if (x.patch <= 1 || x.host != lastBackFaces) backFaces(x);
+        lastBackFaces = x.host;
         recorded("back faces");
         reflectedScene(x);
         recorded("reflected scene");
@@ -403,10 +406,12 @@ class Recorder {
     // The frontmost depth first, then the reflection added only there, once a
     // pixel (see createPipelines): a farther face drawn before a nearer one
     // must not add the reflection a second time.
+    // A patch: its own triangles (its mask is where they are frontmost).
     bindDrawSets(x, x.meshSet, x.textureSet);
     for (VkPipeline pipeline : {p_.compositeDepth, p_.composite}) {
       vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
+      if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
+      else vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
     }
     vkCmdEndRendering(cmd_);
   }
