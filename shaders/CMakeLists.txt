@@ -19,6 +19,7 @@ specular_add_shaders(specular_shaders
   envmap_reflection.frag
   host/host_cube_raster.vert
   host/host_cube_raster.frag
+  host/host_patches.comp
   host/host_transform.comp
   host/host_results_to_world.comp
   host/host_compact.comp

@@ -166,7 +166,7 @@ extern "C" {
 
 /* The version of this header. A library with the same major version and a
  * minor version at least this one accepts every struct of this header. */
-#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 3, 0)
+#define SPECULAR_HEADER_VERSION SPECULAR_MAKE_VERSION(0, 4, 0)
 
 /* The version of the library actually linked. Thread-safe. */
 uint32_t specularGetVersion(void);
@@ -411,6 +411,25 @@ typedef struct SpecularContextDesc {
    * cannot see the host rewrite a mesh's vertex buffers: a host that does
    * sets SpecularFrameDesc::verticesChanged for that frame. */
   VkBool32 reuseStaticSolutions;
+
+  /* Fields added in version 0.4 (zero for an older host: one reflection per
+   * vertex). */
+
+  /* VK_TRUE: a mesh reflector seen from outside that is star-shaped but not
+   * convex (a teapot's lid: dome, neck) shows a vertex's reflection in each of
+   * its patches, not one in all. At specularCreateReflectorShape its
+   * triangles are split into patches: each connected region where the surface
+   * is convex (or flat), or curves inwards, of at least 8 triangles (up to
+   * 8, the largest; the rest joins the largest). Each frame every patch
+   * that may face the eye is solved on its own (the largest from the usual
+   * start, the others from where the largest's answer lies on them or from
+   * their point nearest to a mirror direction; an answer outside the patch is
+   * no reflection), masked to its own pixels and composited, as if it were a
+   * reflector of its own: the solve, edge pass and reflected-scene draw are
+   * repeated per patch (on the built-in teapot about 2.3 times the frame). A
+   * frame's SpecularReflector::mesh other than the shape's is one patch.
+   * specularCmdCopySolverResults copies the largest patch's answers. */
+  VkBool32 severalReflections;
 } SpecularContextDesc;
 
 typedef enum SpecularSkipRule {

@@ -122,8 +122,9 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
   }
   {
     // The mesh cube-map build, rasterised face by face (host_cube_raster.*):
-    // the mesh set, then its HostInstance.
-    const gpu::DescriptorBinding bindings[] = {{0, kStorage, kVertex}};
+    // the mesh set, then its HostInstance and each triangle's patch (the
+    // patch cube is the second colour attachment).
+    const gpu::DescriptorBinding bindings[] = {{0, kStorage, kVertex}, {1, kStorage, kVertex}};
     p.cubeBuildSet = gpu::createDescriptorSetLayout(device, bindings, cb);
     const VkDescriptorSetLayout sets[] = {p.meshSet, p.cubeBuildSet};
     const VkPushConstantRange push{kGraphics, 0, kCubeBuildPushBytes};
@@ -134,7 +135,7 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     desc.vertexShader = vertex.module;
     desc.fragmentShader = fragment.module;
     desc.cullMode = VK_CULL_MODE_NONE;  // O sees the inside of a closed mesh
-    desc.colorFormats = {kCubeBuildColorFormat};
+    desc.colorFormats = {kCubeBuildColorFormat, kPatchCubeFormat};
     desc.depthFormat = kCubeBuildDepthFormat;
     desc.cache = cache;
     p.cubeBuild = gpu::createGraphicsPipeline(device, p.cubeBuildLayout, desc, cb);

@@ -14,8 +14,11 @@ inline constexpr VkFormat kBackDepthFormat = VK_FORMAT_D32_SFLOAT;
 // A mesh reflector's cube map of (r, grad r) and the depth its faces are drawn with.
 inline constexpr VkFormat kCubeBuildColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 inline constexpr VkFormat kCubeBuildDepthFormat = VK_FORMAT_D32_SFLOAT;
-// host_cube_raster.glsl's push constants: origin, face, near plane, face size.
-inline constexpr uint32_t kCubeBuildPushBytes = 6 * sizeof(uint32_t);
+// A split mesh reflector's patch cube (reflector_patches.h), drawn with it.
+inline constexpr VkFormat kPatchCubeFormat = VK_FORMAT_R32_UINT;
+// host_cube_raster.glsl's push constants: origin, face, near plane, face
+// size, whether the patch cube is written.
+inline constexpr uint32_t kCubeBuildPushBytes = 7 * sizeof(uint32_t);
 
 // The reflected scene's fixed state, shaders left out (its own pass and the
 // edge pass's extra triangles draw with it): the module's reflection target,

@@ -79,7 +79,7 @@ float checkStarShaped(const SpecularReflectorShapeDesc& d, const SpecularMeshDes
 
 void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMesh_T& mesh,
                      const glm::vec3& origin, uint32_t faceSize, float meshRadius,
-                     GpuReflectorCubeMap& cube) {
+                     GpuReflectorCubeMap& cube, ReflectorPatches* patches) {
   checkCubeFaceSize(faceSize);
   const VkDevice device = c.gpu.device;
   const VkAllocationCallbacks* cb = c.gpu.allocationCallbacks;
@@ -89,7 +89,7 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
   struct BuildResources {
     VkDevice device;
     const VkAllocationCallbacks* cb;
-    std::array<VkImageView, 6> faces{}, depthFaces{};
+    std::array<VkImageView, 6> faces{}, depthFaces{}, patchFaces{};
     gpu::Image depth;
     gpu::Buffer entry;
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -100,6 +100,7 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
     for (size_t f = 0; f < 6; ++f) {
       if (build->faces[f]) vkDestroyImageView(build->device, build->faces[f], build->cb);
       if (build->depthFaces[f]) vkDestroyImageView(build->device, build->depthFaces[f], build->cb);
+      if (build->patchFaces[f]) vkDestroyImageView(build->device, build->patchFaces[f], build->cb);
     }
     if (build->depth.image) gpu::destroyImage(build->device, build->depth);
     if (build->entry.buffer) gpu::destroyBuffer(build->device, build->entry);
@@ -118,6 +119,21 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
   sampler.maxLod = 0.0f;
   cube.sampler = gpu::createSampler(device, sampler, cb);
 
+  // The patch cube, R32_UINT, one word per texel: 1 << the patch of the
+  // triangle there (0 where none is).
+  if (patches) {
+    allocating("the mesh reflector's patch cube (" + std::to_string(uint64_t(faceSize) * faceSize * 6 * 4) +
+                   " bytes)",
+               [&] {
+                 patches->cube = gpu::createCubeImage(c.gpu, faceSize, kPatchCubeFormat,
+                                                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT);
+               });
+    patches->layers = gpu::createImageView(device, patches->cube.image, VK_IMAGE_VIEW_TYPE_2D_ARRAY, kPatchCubeFormat,
+                                           VK_IMAGE_ASPECT_COLOR_BIT, 0, 6, 0, 1, cb);
+    for (uint32_t f = 0; f < 6; ++f)
+      build->patchFaces[f] = gpu::createImageView(device, patches->cube.image, VK_IMAGE_VIEW_TYPE_2D,
+                                                  kPatchCubeFormat, VK_IMAGE_ASPECT_COLOR_BIT, f, 1, 0, 1, cb);
+  }
   allocating("the mesh reflector's cube-map build depth (" + std::to_string(cubeBytes / 4) + " bytes)", [&] {
     build->depth = gpu::createDepthArrayImage(c.gpu, faceSize, 6, 0, kCubeBuildDepthFormat);
   });
@@ -135,7 +151,7 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
              });
   const gpu_shared::HostInstance instance = drawEntry(mesh, glm::mat4(1.0f), SpecularMaterial{}, 0, 0);
   std::memcpy(build->entry.mapped, &instance, sizeof(instance));
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5}};
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6}};
   build->pool = gpu::createDescriptorPool(device, 2, sizes, cb);
 
   const SpecularMeshDesc& d = mesh.desc;
@@ -148,7 +164,10 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
       .buffer(SPEC_HOST_MESH_INDICES, kStorage, d.indexBuffer)
       .update(device);
   const VkDescriptorSet buildSet = gpu::allocateDescriptorSet(device, build->pool, c.pipelines.cubeBuildSet);
-  gpu::DescriptorWriter(buildSet).buffer(0, kStorage, build->entry.buffer).update(device);
+  gpu::DescriptorWriter(buildSet)
+      .buffer(0, kStorage, build->entry.buffer)
+      .buffer(1, kStorage, patches ? patches->patchOfTriangle.buffer : build->entry.buffer)
+      .update(device);
 
   // Every face and its depth layer are their own subresources: the six
   // renderings need no barrier between them.
@@ -156,13 +175,17 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
                        gpu::image_use::ColorAttachment);
   gpu::transitionImage(cmd, build->depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, gpu::image_use::Undefined,
                        gpu::image_use::DepthStencilAttachment);
+  if (patches)
+    gpu::transitionImage(cmd, patches->cube.image, VK_IMAGE_ASPECT_COLOR_BIT, gpu::image_use::Undefined,
+                         gpu::image_use::ColorAttachment);
   const VkExtent2D extent{faceSize, faceSize};
   struct {
     glm::vec3 origin;
     uint32_t face;
     float nearPlane;
     float faceSize;
-  } push{origin, 0, 0.0f, float(faceSize)};
+    uint32_t writePatches;
+  } push{origin, 0, 0.0f, float(faceSize), patches ? 1u : 0u};
   static_assert(sizeof(push) == kCubeBuildPushBytes);
   // The mesh encloses O, so no point of it is nearer O than a sliver of its
   // size (the CPU check refuses a ray from O that misses it).
@@ -176,11 +199,15 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
     const VkRenderingAttachmentInfo depth =
         gpu::renderingAttachment(build->depthFaces[face], gpu::image_use::DepthStencilAttachment.layout,
                                  VK_ATTACHMENT_LOAD_OP_CLEAR, farDepth, VK_ATTACHMENT_STORE_OP_DONT_CARE);
+    // Without patches the second attachment is none: its writes are dropped.
+    const VkRenderingAttachmentInfo colors[] = {
+        color, gpu::renderingAttachment(patches ? build->patchFaces[face] : VK_NULL_HANDLE,
+                                        gpu::image_use::ColorAttachment.layout, VK_ATTACHMENT_LOAD_OP_CLEAR, missing)};
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, extent};
     rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
+    rendering.colorAttachmentCount = 2;
+    rendering.pColorAttachments = colors;
     rendering.pDepthAttachment = &depth;
     vkCmdBeginRendering(cmd, &rendering);
     gpu::setViewportAndScissor(cmd, extent);
@@ -196,6 +223,12 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
   }
   gpu::transitionImage(cmd, cube.image.image, VK_IMAGE_ASPECT_COLOR_BIT, gpu::image_use::ColorAttachment,
                        gpu::image_use::ComputeSampled);
+  // The patch passes read it as storage (GENERAL) in later frames.
+  if (patches)
+    gpu::imageBarrier(cmd, patches->cube.image, VK_IMAGE_ASPECT_COLOR_BIT, gpu::image_use::ColorAttachment.layout,
+                      VK_IMAGE_LAYOUT_GENERAL, gpu::image_use::ColorAttachment.stage,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 }  // namespace spec::reflection::api

@@ -11,6 +11,7 @@
 #include "engine/gpu/vulkan_api.h"
 
 #include "reflection/api/api_state.h"
+#include "reflection/api/reflector_patches.h"
 
 namespace spec::reflection::api {
 
@@ -26,9 +27,11 @@ float checkStarShaped(const SpecularReflectorShapeDesc& desc, const SpecularMesh
 // (shaders/host/host_cube_raster.*), leaving the cube in
 // SHADER_READ_ONLY_OPTIMAL for the solver's COMPUTE_SHADER sampled reads.
 // `meshRadius`: the largest distance from O to a vertex (checkStarShaped's).
-// What the build uses goes to context.pendingReleases.
+// What the build uses goes to context.pendingReleases. With `patches`, also
+// creates and writes their patch cube (left in GENERAL for the patch passes'
+// storage reads).
 void recordCubeBuild(SpecularContext_T& context, VkCommandBuffer cmd, const SpecularMesh_T& mesh,
                      const glm::vec3& origin, uint32_t faceSize, float meshRadius,
-                     GpuReflectorCubeMap& cube);
+                     GpuReflectorCubeMap& cube, ReflectorPatches* patches);
 
 }  // namespace spec::reflection::api

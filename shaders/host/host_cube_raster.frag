@@ -7,12 +7,15 @@
 // where it is unusable, as the CPU builder of
 // reflection/solver/reflector_mesh_cube_map.cpp does. Texels no triangle
 // covers keep the clear value r = 0 (the CPU check at creation refuses a mesh
-// that does not enclose O).
+// that does not enclose O). With writePatches the second target, the patch
+// cube, gets the triangle's patch bit.
 #include "host_cube_raster.glsl"
 
 layout(location = 0) in vec3 fromOrigin;
 layout(location = 1) in vec3 normal;
+layout(location = 2) flat in uint trianglePatchBit;
 layout(location = 0) out vec4 texel;
+layout(location = 1) out uint patchBit;
 
 void main() {
   vec2 st = 2.0 * gl_FragCoord.xy / push.faceSize - 1.0;
@@ -25,4 +28,5 @@ void main() {
   n = normalize(n);
   float nd = max(dot(n, d), 1e-4);
   texel = vec4(r, -r * (n - dot(n, d) * d) / nd);
+  patchBit = trianglePatchBit;
 }

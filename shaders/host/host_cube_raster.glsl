@@ -12,6 +12,7 @@ layout(push_constant) uniform Push {
   uint face;       // the layer drawn, 0..5: +X, -X, +Y, -Y, +Z, -Z
   float nearPlane; // closer to O than any of the mesh, along the face's axis
   float faceSize;  // texels per edge
+  uint writePatches;  // 1: a split reflector's patch cube is drawn too (reflector_patches.h)
 } push;
 
 const vec3 kFaceRight[6] = vec3[](vec3(0, 0, -1), vec3(0, 0, 1), vec3(1, 0, 0), vec3(1, 0, 0),

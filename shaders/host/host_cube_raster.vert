@@ -9,9 +9,13 @@
 #include "host_geometry.glsl"
 
 layout(std430, set = 1, binding = 0) readonly buffer Mesh { HostInstance mesh[]; };
+// With writePatches: each triangle's patch (reflector_patches.h).
+layout(std430, set = 1, binding = 1) readonly buffer Patches { uint patchOfTriangle[]; };
 
 layout(location = 0) out vec3 fromOrigin;
 layout(location = 1) out vec3 normal;
+// 1 << its triangle's patch (the draw is non-indexed: vertex i is of triangle i / 3).
+layout(location = 2) flat out uint trianglePatchBit;
 
 void main() {
   HostInstance m = mesh[0];
@@ -19,6 +23,7 @@ void main() {
   vec3 q = hostPosition(m, vertex) - push.origin;
   fromOrigin = q;
   normal = hostNormal(m, vertex);
+  trianglePatchBit = push.writePatches != 0u ? 1u << patchOfTriangle[uint(gl_VertexIndex) / 3u] : 0u;
   float forward = dot(kFaceForward[push.face], q);
   gl_Position = vec4(dot(kFaceRight[push.face], q), dot(kFaceDown[push.face], q), forward - push.nearPlane, forward);
 }
