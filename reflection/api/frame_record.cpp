@@ -369,7 +369,7 @@ class Recorder {
     bindDrawSets(x, x.meshSet, x.textureSet);
     const bool fromIds = c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
     // A patch (patch_pass.h): its own triangles only.
-    if (x.patch && fromIds) recordPatchMaskFromIds(cmd_, c_, x, f_.extent);
+    if (x.patch && fromIds) recordPatchMaskFromIds(cmd_, c_, x);
     else if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
     else vkCmdDraw(cmd_, fromIds ? 3 : reflectorIndexCount(x), 1, 0, 0);
 

@@ -224,8 +224,7 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   barrier();
 }
 
-void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& c, const PlannedReflector& x,
-                            VkExtent2D extent) {
+void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& c, const PlannedReflector& x) {
   const PatchPipelines& p = pipelines(c);
   const uint32_t end = x.maskFirstIndex + x.maskIndexCount;
   const uint32_t total = x.host->mesh->desc.indexCount;
@@ -238,7 +237,7 @@ void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& c, const Pla
   VkClearAttachment clear{};
   clear.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
   clear.clearValue.depthStencil = {1.0f, 0};
-  const VkClearRect rect{{{0, 0}, extent}, 0, 1};
+  const VkClearRect rect{x.screenRect, 0, 1};  // the render area
   vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
 }
 

@@ -52,8 +52,8 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& context, const Fr
 // bound, in place of the full-screen mask from ids: the reflector's other
 // patches' depth, the patch's triangles where the id is the reflector's
 // (stencil 1 where the patch is the frontmost surface), then the depth
-// cleared for the reflected scene.
-void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& context, const PlannedReflector& x,
-                            VkExtent2D extent);
+// cleared over the render area (the reflector's screen rectangle) for the
+// reflected scene.
+void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& context, const PlannedReflector& x);
 
 }  // namespace spec::reflection::api
