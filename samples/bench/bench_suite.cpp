@@ -17,6 +17,7 @@
 #include "samples/bench/image_error.h"
 #include "samples/bench/split_frame.h"
 #include "samples/host/reflection_frame.h"
+#include "shared/host_edges.h"
 #include "specular/reflections.h"
 
 namespace spec::bench {
@@ -268,11 +269,21 @@ void scalingSection(const gpu::Context& ctx, VkCommandPool pool, const BenchOpti
   const int repeats = o.quick ? std::min(o.repeats, 3) : o.repeats;
   for (const Case& c : cases) {
     const scene::Scene scene = makeScalingScene(c.vertices, c.layout);
-    const std::string sceneName = std::string(cloudLayoutName(c.layout)) + " " + std::to_string(c.vertices);
+    // The edge pass keeps a vertex slot for every index of the frame in one
+    // buffer: at 1M vertices about 199 MB, beyond lavapipe's 128 MiB
+    // maxStorageBufferRange (most desktop GPUs allow 4 GiB). Where the device
+    // would refuse it, the paper's edges, named in the scene.
+    uint64_t indices = 0;
+    for (const scene::Instance& instance : scene.instances) indices += scene.meshes[instance.mesh].indices.size();
+    const bool paperEdges =
+        indices * sizeof(gpu_shared::HostEdgeVertex) > ctx.properties.limits.maxStorageBufferRange;
+    const std::string sceneName = std::string(cloudLayoutName(c.layout)) + " " + std::to_string(c.vertices) +
+                                  (paperEdges ? ", paper's edges" : "");
     if (o.progress) o.progress("scaling: " + sceneName);
     std::vector<GpuVariant> variants;
     for (ReflectionMethod m : {ReflectionMethod::None, ReflectionMethod::Exact}) {
       ReflectionRenderOptions options = methodOptions(o, m);
+      if (paperEdges) options.edges = SPECULAR_EDGES_VERTICES;
       variants.push_back(GpuVariant{reflection::reflectionMethodName(m), options, {}, {}, {}});
     }
     measureVariants(ctx, pool, scene, scene.cameras[0], repeats, variants);
