@@ -31,15 +31,6 @@ double elapsedMs(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
 }
 
-// One rasterized variant: its renderer, and its samples per figure.
-struct GpuVariant {
-  std::string name;
-  ReflectionRenderOptions options;
-  reflection::ReflectionRenderer renderer;
-  reflection::ReflectionFrame first;  // the warm-up frame (image error)
-  std::map<std::string, std::vector<double>> samples;  // "wall", "pass forward", ...
-};
-
 ReflectionRenderOptions methodOptions(const BenchOptions& o, ReflectionMethod method) {
   ReflectionRenderOptions options;
   options.width = o.width;
@@ -49,24 +40,6 @@ ReflectionRenderOptions methodOptions(const BenchOptions& o, ReflectionMethod me
   return options;
 }
 
-// Creates every variant, renders its warm-up frame, then takes `repeats`
-// rounds, each variant in turn: the one-submission frame, then the split one.
-void measureVariants(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
-                     const scene::Camera& camera, int repeats, std::vector<GpuVariant>& variants) {
-  for (GpuVariant& v : variants) {
-    v.renderer = reflection::createReflectionRenderer(ctx, pool, scene, v.options);
-    v.first = reflection::renderReflectionFrame(ctx, pool, v.renderer, camera);
-  }
-  for (int round = 0; round < repeats; ++round) {
-    for (GpuVariant& v : variants) {
-      v.samples["wall"].push_back(reflection::renderReflectionFrame(ctx, pool, v.renderer, camera).wallMilliseconds);
-      for (const PassWall& pass : timeSplitFrame(ctx, pool, v.renderer, camera))
-        v.samples["pass " + pass.name].push_back(pass.milliseconds);
-    }
-  }
-  for (GpuVariant& v : variants) reflection::destroyReflectionRenderer(ctx.device, v.renderer);
-}
-
 void addVariantFigures(Results& results, const std::string& section, const std::string& sceneName,
                        const GpuVariant& v, const std::string& parameterName = "", double parameter = 0.0) {
   for (const auto& [key, values] : v.samples) {
@@ -74,11 +47,6 @@ void addVariantFigures(Results& results, const std::string& section, const std::
     results.add({pass ? (section == "frame" ? "pass" : section) : section, v.name, sceneName, parameter,
                  parameterName, pass ? key.substr(5) : "frame_wall", median(values), "ms"});
   }
-}
-
-double medianOf(const GpuVariant& v, const std::string& key) {
-  auto found = v.samples.find(key);
-  return found == v.samples.end() ? 0.0 : median(found->second);
 }
 
 struct Reference {

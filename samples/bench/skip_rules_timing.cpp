@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iterator>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -23,22 +22,13 @@
 #include "engine/gpu/context.h"
 #include "engine/image/compare.h"
 #include "samples/bench/bench_scenes.h"
-#include "samples/bench/bench_stats.h"
 #include "samples/bench/split_frame.h"
 #include "samples/host/reflection_frame.h"
 
 namespace {
 
 using namespace spec;
-
-struct Variant {
-  const char* name;
-  reflection::ReflectionRenderOptions options;
-  reflection::ReflectionRenderer renderer;
-  reflection::ReflectionFrame first;
-  std::map<std::string, std::vector<double>> samples;
-  double median(const char* key) { return bench::median(samples[key]); }
-};
+using bench::medianOf;
 
 struct Rule {
   const char* name;
@@ -51,10 +41,10 @@ void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayo
                    int rounds, uint32_t size, SpecularEdges edges) {
   const scene::Scene scene = bench::makeScalingScene(vertices, layout);
   const scene::Camera& camera = scene.cameras.at(0);
-  std::vector<Variant> variants(2 + std::size(kRules));
+  std::vector<bench::GpuVariant> variants(2 + std::size(kRules));
   variants[0].name = "none";
   variants[1].name = "exact";
-  for (Variant& v : variants) {
+  for (bench::GpuVariant& v : variants) {
     v.options.width = v.options.height = size;
     v.options.keepSolverResults = false;
     v.options.edges = edges;
@@ -64,35 +54,27 @@ void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayo
     variants[2 + k].name = kRules[k].name;
     variants[2 + k].options.disabledSkipRules = kRules[k].bit;
   }
-  for (Variant& v : variants) {
-    v.renderer = reflection::createReflectionRenderer(ctx, pool, scene, v.options);
-    v.first = reflection::renderReflectionFrame(ctx, pool, v.renderer, camera);
-  }
-  for (int round = 0; round < rounds; ++round) {
-    for (Variant& v : variants) {
-      v.samples["frame"].push_back(reflection::renderReflectionFrame(ctx, pool, v.renderer, camera).wallMilliseconds);
-      for (const bench::PassWall& pass : bench::timeSplitFrame(ctx, pool, v.renderer, camera))
-        v.samples[pass.name].push_back(pass.milliseconds);
-    }
-  }
-  for (Variant& v : variants) reflection::destroyReflectionRenderer(ctx.device, v.renderer);
-  Variant& none = variants[0];
-  Variant& exact = variants[1];
+  bench::measureVariants(ctx, pool, scene, camera, rounds, variants);
+  const bench::GpuVariant& none = variants[0];
+  const bench::GpuVariant& exact = variants[1];
   std::printf("%s %llu: frame none %.1f ms, exact %.1f ms (exact / none %.3f); exact's passes: forward %.1f, solve "
               "%.1f, compact %.1f, back faces %.1f, reflected scene %.1f, composite %.1f, readback %.1f ms\n",
-              bench::cloudLayoutName(layout), (unsigned long long)vertices, none.median("frame"),
-              exact.median("frame"), exact.median("frame") / none.median("frame"), exact.median("forward"),
-              exact.median("module solve"), exact.median("module compact"), exact.median("module back faces"),
-              exact.median("module reflected scene"), exact.median("module composite"), exact.median("readback"));
+              bench::cloudLayoutName(layout), (unsigned long long)vertices, medianOf(none, "wall"),
+              medianOf(exact, "wall"), medianOf(exact, "wall") / medianOf(none, "wall"),
+              medianOf(exact, "pass forward"), medianOf(exact, "pass module solve"),
+              medianOf(exact, "pass module compact"), medianOf(exact, "pass module back faces"),
+              medianOf(exact, "pass module reflected scene"), medianOf(exact, "pass module composite"),
+              medianOf(exact, "pass readback"));
   for (size_t k = 0; k < std::size(kRules); ++k) {
-    Variant& off = variants[2 + k];
+    const bench::GpuVariant& off = variants[2 + k];
     const image::CompareResult diff = image::compareImages(exact.first.image, off.first.image);
     std::printf("  %s off: frame %.1f ms (/ none %.3f), saving %.3f | solve %.1f ms, saving %.3f | reflected scene "
                 "%.1f ms, saving %.3f | on vs off: mean %.2g, max %.3g, %llu px over 2/255\n",
-                kRules[k].name, off.median("frame"), off.median("frame") / none.median("frame"),
-                1.0 - exact.median("frame") / off.median("frame"), off.median("module solve"),
-                1.0 - exact.median("module solve") / off.median("module solve"), off.median("module reflected scene"),
-                1.0 - exact.median("module reflected scene") / off.median("module reflected scene"),
+                kRules[k].name, medianOf(off, "wall"), medianOf(off, "wall") / medianOf(none, "wall"),
+                1.0 - medianOf(exact, "wall") / medianOf(off, "wall"), medianOf(off, "pass module solve"),
+                1.0 - medianOf(exact, "pass module solve") / medianOf(off, "pass module solve"),
+                medianOf(off, "pass module reflected scene"),
+                1.0 - medianOf(exact, "pass module reflected scene") / medianOf(off, "pass module reflected scene"),
                 diff.meanAbsError, diff.maxError, (unsigned long long)diff.pixelsOverThreshold);
   }
   std::fflush(stdout);

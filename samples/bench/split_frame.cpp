@@ -11,6 +11,7 @@
 #include "engine/render/forward_pass.h"
 #include "engine/render/frame_readback.h"
 #include "engine/render/renderer.h"
+#include "samples/bench/bench_stats.h"
 
 namespace spec::bench {
 namespace {
@@ -129,6 +130,27 @@ std::vector<PassWall> timeSplitFrame(const gpu::Context& ctx, VkCommandPool pool
                     })});
   render::destroyFrameReadback(ctx.device, readback);
   return passes;
+}
+
+void measureVariants(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
+                     const scene::Camera& camera, int repeats, std::vector<GpuVariant>& variants) {
+  for (GpuVariant& v : variants) {
+    v.renderer = reflection::createReflectionRenderer(ctx, pool, scene, v.options);
+    v.first = reflection::renderReflectionFrame(ctx, pool, v.renderer, camera);
+  }
+  for (int round = 0; round < repeats; ++round) {
+    for (GpuVariant& v : variants) {
+      v.samples["wall"].push_back(reflection::renderReflectionFrame(ctx, pool, v.renderer, camera).wallMilliseconds);
+      for (const PassWall& pass : timeSplitFrame(ctx, pool, v.renderer, camera))
+        v.samples["pass " + pass.name].push_back(pass.milliseconds);
+    }
+  }
+  for (GpuVariant& v : variants) reflection::destroyReflectionRenderer(ctx.device, v.renderer);
+}
+
+double medianOf(const GpuVariant& v, const std::string& key) {
+  auto found = v.samples.find(key);
+  return found == v.samples.end() ? 0.0 : median(found->second);
 }
 
 }  // namespace spec::bench

@@ -12,6 +12,7 @@
 // "module reflected scene", "module composite", "module hand-back", each a
 // sum over the reflectors; "reflections" is their total, so a total over
 // forward, reflections and readback counts every pass once.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,24 @@ struct PassWall {
 // an earlier frame of `renderer` (a warm-up renderReflectionFrame).
 std::vector<PassWall> timeSplitFrame(const gpu::Context& ctx, VkCommandPool pool,
                                      reflection::ReflectionRenderer& renderer, const scene::Camera& camera);
+
+// One rasterized variant of a comparison: its renderer, and its samples per
+// figure ("wall": the one-submission frame; "pass <name>": each PassWall).
+struct GpuVariant {
+  std::string name;
+  reflection::ReflectionRenderOptions options;
+  reflection::ReflectionRenderer renderer;
+  reflection::ReflectionFrame first;  // the warm-up frame (image error)
+  std::map<std::string, std::vector<double>> samples;
+};
+
+// Creates every variant, renders its warm-up frame, then takes `repeats`
+// rounds, each variant in turn: the one-submission frame, then the split
+// one. Destroys the renderers at the end (`first` stays).
+void measureVariants(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
+                     const scene::Camera& camera, int repeats, std::vector<GpuVariant>& variants);
+
+// The median of one figure's samples; 0 for a figure never sampled.
+double medianOf(const GpuVariant& variant, const std::string& key);
 
 }  // namespace spec::bench
