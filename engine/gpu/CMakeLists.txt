@@ -14,6 +14,7 @@ add_library(specular_gpu
   memory.cpp
   memory_pool.cpp
   pipeline.cpp
+  rendering.cpp
   sampler.cpp
   shader_module.cpp
   timestamps.cpp

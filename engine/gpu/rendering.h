@@ -1,5 +1,8 @@
 #pragma once
-// Dynamic-rendering attachments: the one place that fills VkRenderingAttachmentInfo.
+// Dynamic rendering: the one place that fills VkRenderingAttachmentInfo, and
+// the beginning of a one-layer rendering with its viewport and scissor.
+#include <span>
+
 #include "engine/gpu/vulkan_api.h"
 
 namespace spec::gpu {
@@ -14,6 +17,21 @@ inline VkRenderingAttachmentInfo renderingAttachment(VkImageView view, VkImageLa
   info.storeOp = store;
   info.clearValue = clear;
   return info;
+}
+
+// Begins rendering one layer over `area` of a target `extent` large, with
+// `colors` (none for depth only) and the optional depth and stencil
+// attachments, and sets the viewport to the whole extent and the scissor to
+// `area` (dynamic state, pipeline.h).
+void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRect2D& area,
+                    std::span<const VkRenderingAttachmentInfo> colors, const VkRenderingAttachmentInfo* depth,
+                    const VkRenderingAttachmentInfo* stencil = nullptr);
+
+// The same over the whole target.
+inline void beginRendering(VkCommandBuffer cmd, VkExtent2D extent,
+                           std::span<const VkRenderingAttachmentInfo> colors, const VkRenderingAttachmentInfo* depth,
+                           const VkRenderingAttachmentInfo* stencil = nullptr) {
+  beginRendering(cmd, extent, VkRect2D{{0, 0}, extent}, colors, depth, stencil);
 }
 
 }  // namespace spec::gpu

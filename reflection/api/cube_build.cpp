@@ -203,14 +203,7 @@ void recordCubeBuild(SpecularContext_T& c, VkCommandBuffer cmd, const SpecularMe
     const VkRenderingAttachmentInfo colors[] = {
         color, gpu::renderingAttachment(patches ? build->patchFaces[face] : VK_NULL_HANDLE,
                                         gpu::image_use::ColorAttachment.layout, VK_ATTACHMENT_LOAD_OP_CLEAR, missing)};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 2;
-    rendering.pColorAttachments = colors;
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &rendering);
-    gpu::setViewportAndScissor(cmd, extent);
+    gpu::beginRendering(cmd, extent, colors, &depth);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, c.pipelines.cubeBuild);
     const VkDescriptorSet sets[] = {meshSet, buildSet};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, c.pipelines.cubeBuildLayout, 0, 2, sets, 0,

@@ -263,14 +263,7 @@ bool recordDistantCapture(VkCommandBuffer cmd, SpecularContext_T& c, const Frame
         capture.faceViews[face], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         capture.depth.view, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, far);
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &rendering);
-    gpu::setViewportAndScissor(cmd, extent);
+    gpu::beginRendering(cmd, extent, {&color, 1}, &depth);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, c.distantPipelines.capture);
     push.viewProjection = faceViewProjection(face, push.eye, x.envDepthRange);
     for (uint32_t i = 0; i < f.instanceCount; ++i) {

@@ -40,24 +40,6 @@ VkClearValue depthClear() {
   return clear;
 }
 
-// Rendering over `area` of the target (the reflector's screen rectangle: its
-// pixels lie there, and what the passes leave outside is never read), the
-// viewport the whole extent.
-void beginRendering(VkCommandBuffer cmd, VkExtent2D extent, const VkRect2D& area,
-                    const VkRenderingAttachmentInfo* color, const VkRenderingAttachmentInfo* depth,
-                    const VkRenderingAttachmentInfo* stencil) {
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = area;
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = color ? 1 : 0;
-  rendering.pColorAttachments = color;
-  rendering.pDepthAttachment = depth;
-  rendering.pStencilAttachment = stencil;
-  vkCmdBeginRendering(cmd, &rendering);
-  gpu::setViewportAndScissor(cmd, extent);
-  vkCmdSetScissor(cmd, 0, 1, &area);
-}
-
 class Recorder {
  public:
   Recorder(SpecularContext_T& c, const FramePlan& plan, const std::vector<EdgeSets>& edges,
@@ -330,7 +312,9 @@ class Recorder {
                       gpu::image_use::DepthStencilAttachment.access);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.backDepth.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
-    beginRendering(cmd_, f_.extent, x.screenRect, nullptr, &depth, nullptr);
+    // The reflector's screen rectangle: its pixels lie there, and what the
+    // passes leave outside it is never read.
+    gpu::beginRendering(cmd_, f_.extent, x.screenRect, {}, &depth);
     if (x.host->mesh->desc.closed) {
       vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.backFaces[0]);
       bindDrawSets(x, x.meshSet, x.textureSet);
@@ -363,7 +347,7 @@ class Recorder {
         slot_.reflection.view, kColorAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, black);
     const VkRenderingAttachmentInfo depth = gpu::renderingAttachment(
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
-    beginRendering(cmd_, f_.extent, x.screenRect, &color, &depth, &depth);
+    gpu::beginRendering(cmd_, f_.extent, x.screenRect, {&color, 1}, &depth, &depth);
 
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     bindDrawSets(x, x.meshSet, x.textureSet);
@@ -415,7 +399,7 @@ class Recorder {
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
     const VkRenderingAttachmentInfo stencil =
         gpu::renderingAttachment(slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_LOAD);
-    beginRendering(cmd_, f_.extent, x.screenRect, &color, &depth, &stencil);
+    gpu::beginRendering(cmd_, f_.extent, x.screenRect, {&color, 1}, &depth, &stencil);
     // The frontmost depth first, then the reflection added only there, once a
     // pixel (see createPipelines): a farther face drawn before a nearer one
     // must not add the reflection a second time.

@@ -165,12 +165,7 @@ void recordOwnShadows(VkCommandBuffer cmd, const SpecularContext_T& c, const Fra
     farDepth.depthStencil = {1.0f, 0};
     const VkRenderingAttachmentInfo depth =
         gpu::renderingAttachment(maps.layerViews[layer], kAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, farDepth);
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.pDepthAttachment = &depth;
-    vkCmdBeginRendering(cmd, &rendering);
-    gpu::setViewportAndScissor(cmd, extent);
+    gpu::beginRendering(cmd, extent, {}, &depth);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 1, 1,
                             &own.instancesSet, 0, nullptr);
