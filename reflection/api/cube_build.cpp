@@ -40,8 +40,9 @@ float checkStarShaped(const SpecularReflectorShapeDesc& d, const SpecularMeshDes
   if (!d.cpuPositions || !d.cpuIndices)
     apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc: a MESH reflector needs cpuPositions and cpuIndices");
   float radius = 0.0f;
+  std::vector<glm::vec3> positions(mesh.vertexCount);
   for (uint32_t i = 0; i < mesh.vertexCount; ++i) {
-    const glm::vec3 p = glm::make_vec3(d.cpuPositions + 3 * size_t(i));
+    const glm::vec3 p = positions[i] = glm::make_vec3(d.cpuPositions + 3 * size_t(i));
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
       apiFail(SPECULAR_ERROR_INVALID_ARGUMENT, "desc.cpuPositions: vertex " + std::to_string(i) + " is not finite");
     radius = std::max(radius, glm::length(p - origin));
@@ -51,8 +52,6 @@ float checkStarShaped(const SpecularReflectorShapeDesc& d, const SpecularMeshDes
       apiFail(SPECULAR_ERROR_INVALID_ARGUMENT,
               "desc.cpuIndices: index " + std::to_string(d.cpuIndices[i]) + " is out of range (" +
                   std::to_string(mesh.vertexCount) + " vertices)");
-  std::vector<glm::vec3> positions(mesh.vertexCount);
-  for (uint32_t i = 0; i < mesh.vertexCount; ++i) positions[i] = glm::make_vec3(d.cpuPositions + 3 * size_t(i));
   const TriangleBvh bvh(std::move(positions), std::vector<uint32_t>(d.cpuIndices, d.cpuIndices + mesh.indexCount));
   constexpr uint32_t kSamples = 8;
   const float beyond = 2.0f * radius + 1.0f;  // past every vertex

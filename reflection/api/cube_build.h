@@ -2,10 +2,9 @@
 // A mesh reflector's cube map of r(d) and grad r(d), built on the GPU from the
 // host's buffers (shaders/host/host_cube_raster.*) into a command buffer the
 // host submits, and the CPU check that the mesh is star-shaped around O at a
-// coarse set of directions (its CPU copy, no ray-tracing library). Internal
+// coarse set of directions (rays through a BVH of its CPU copy). Internal
 // to reflection/api.
 #include <cstdint>
-#include <vector>
 
 #include <glm/glm.hpp>
 #include "engine/gpu/vulkan_api.h"
