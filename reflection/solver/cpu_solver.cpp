@@ -15,6 +15,13 @@ gpu_shared::SolverResult solveVertexOnCpu(const gpu_shared::SolverParams& params
   return gpu_shared::solveVertex(params, vertex, cubeMap);
 }
 
+gpu_shared::SolverResult solveSecondVertexOnCpu(const gpu_shared::SolverParams& params, const glm::vec3& vertex,
+                                                const gpu_shared::SolverResult& first) {
+  if (params.kinds.y == SPEC_REFLECTOR_CUBE_MAP || params.kinds.z != SPEC_MIRROR_INSIDE)
+    fail("reflector", "a second reflection is solved on a concave analytic mirror only");
+  return gpu_shared::solveSecondVertex(params, vertex, first, nullptr);
+}
+
 void solveOnCpu(const gpu_shared::SolverParams& params, std::span<const glm::vec4> positions,
                 std::span<gpu_shared::SolverResult> results, const ReflectorCubeMap* cubeMap) {
   if (params.kinds.y == SPEC_REFLECTOR_CUBE_MAP && !cubeMap)

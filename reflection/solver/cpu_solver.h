@@ -17,6 +17,12 @@ struct ReflectorCubeMap;
 gpu_shared::SolverResult solveVertexOnCpu(const gpu_shared::SolverParams& params, const glm::vec3& vertex,
                                           const ReflectorCubeMap* cubeMap = nullptr);
 
+// A concave analytic mirror's second reflection of `vertex` (shared/solver_second.h),
+// next to `first`, solveVertexOnCpu's answer for it. Throws spec::Error for a
+// cube-map reflector or a mirror seen from outside.
+gpu_shared::SolverResult solveSecondVertexOnCpu(const gpu_shared::SolverParams& params, const glm::vec3& vertex,
+                                                const gpu_shared::SolverResult& first);
+
 // One result per position (xyz world space, w ignored), as the compute pass writes them.
 std::vector<gpu_shared::SolverResult> solveOnCpu(const gpu_shared::SolverParams& params,
                                                  std::span<const glm::vec4> positions,

@@ -15,3 +15,4 @@ inline glm::vec4 sampleReflectorCube(glm::vec3 d, const reflection::ReflectorCub
 #define SPEC_REFLECTOR_PARAM , const ::spec::reflection::ReflectorCubeMap* reflectorCube
 #define SPEC_REFLECTOR_ARG , reflectorCube
 #include "shared/solver.h"
+#include "shared/solver_second.h"

@@ -10,9 +10,10 @@ SPEC_SHARED_BEGIN
 
 // |V - P| below this fraction of r: V touches the reflector and is its own reflection.
 #define SPEC_SOLVER_TOUCHING 1.0e-6f
-// Concave mirror: an extremum whose Hessian eigenvalues differ in sign, or whose
-// smaller one is below this fraction of the larger, is a saddle or near a
-// caustic: several reflections or one that moves wildly (paper, section 4.4).
+// Concave mirror: an extremum whose smaller Hessian eigenvalue (in magnitude)
+// is below this fraction of the larger is near a caustic, where reflections
+// meet and move wildly (paper, section 4.4); one whose eigenvalues differ in
+// sign is a saddle, unstable too unless SPEC_SOLVER_SADDLE_REFLECTS.
 #define SPEC_SOLVER_UNSTABLE_RATIO 0.02f
 
 SPEC_FN SolverResult makeResult(vec3 point, float pathLength, uint iterations, uint status) {
@@ -115,6 +116,35 @@ SPEC_FN bool inEyeShadow(SolverParams p, vec3 vertex) {
   return gap > (slack + SPEC_SOLVER_SHADOW_MARGIN) * farthest;
 }
 
+// The status of an iterative solve's answer (relative to O): converged or
+// not, no reflection where E or V lies behind the tangent plane at P or P
+// lies on the clipped-off part, unstable in a concave mirror's middle zone.
+SPEC_FN SolverResult classifySolve(SolverParams p, vec3 vertex, SolveState state SPEC_REFLECTOR_PARAM) {
+  PathSample s = state.best;
+  float pathToVertex = length(vertex - s.point);
+  // Float ran out of range on the way: an input the solver cannot take, not a
+  // slow solve (nothing an iteration more would fix).
+  if (!isFinite3(s.point) || isnan(pathToVertex) || isinf(pathToVertex))
+    return makeResult(vec3(0.0f), 0.0f, state.iterations, SPEC_SOLVER_INVALID_INPUT);
+
+  uint status = state.converged ? SPEC_SOLVER_CONVERGED : SPEC_SOLVER_MAX_ITERATIONS;
+  // Visibility is decided to the same accuracy as P: moving P by the tolerance
+  // (in world units at P) turns the normal by about that over the radius.
+  float slack = p.origin.w * length(vec3(p.eye) - s.point) / (p.eye.w * s.radius);
+  if (s.facing < -slack) {
+    status = SPEC_SOLVER_NO_REFLECTION;
+  } else if (status == SPEC_SOLVER_CONVERGED && p.kinds.z == SPEC_MIRROR_INSIDE) {
+    Hessian2 h = pathHessian(p, vertex, s, SPEC_ROBUST_FD_MIN SPEC_REFLECTOR_ARG);
+    float small = min(abs(h.smallEigen), abs(h.largeEigen));
+    float large = max(abs(h.smallEigen), abs(h.largeEigen));
+    bool saddle = h.smallEigen * h.largeEigen <= 0.0f && (p.flags & SPEC_SOLVER_SADDLE_REFLECTS) == 0u;
+    if (saddle || small < SPEC_SOLVER_UNSTABLE_RATIO * large) status = SPEC_SOLVER_UNSTABLE;
+  }
+  // The same accuracy decides whether P lies on the part of the surface that exists.
+  if (clipExcess(p, s.point) > slack * s.radius) status = SPEC_SOLVER_NO_REFLECTION;
+  return makeResult(s.point, pathToVertex, state.iterations, status);
+}
+
 // solveVertex in the frame centred on O (p.origin.xyz is zero; vertex, eye and
 // shape centre are relative to O): the result's P is relative to O as well.
 // `warmStart`: a unit direction from O to start from instead of the arc (the
@@ -182,29 +212,7 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmSta
     }
   }
 
-  PathSample s = state.best;
-  float pathToVertex = length(vertex - s.point);
-  // Float ran out of range on the way: an input the solver cannot take, not a
-  // slow solve (nothing an iteration more would fix).
-  if (!isFinite3(s.point) || isnan(pathToVertex) || isinf(pathToVertex))
-    return makeResult(vec3(0.0f), 0.0f, state.iterations, SPEC_SOLVER_INVALID_INPUT);
-
-  uint status = state.converged ? SPEC_SOLVER_CONVERGED : SPEC_SOLVER_MAX_ITERATIONS;
-  // Visibility is decided to the same accuracy as P: moving P by the tolerance
-  // (in world units at P) turns the normal by about that over the radius.
-  float slack = p.origin.w * length(vec3(p.eye) - s.point) / (p.eye.w * s.radius);
-  if (s.facing < -slack) {
-    status = SPEC_SOLVER_NO_REFLECTION;
-  } else if (status == SPEC_SOLVER_CONVERGED && p.kinds.z == SPEC_MIRROR_INSIDE) {
-    Hessian2 h = pathHessian(p, vertex, s, SPEC_ROBUST_FD_MIN SPEC_REFLECTOR_ARG);
-    float small = min(abs(h.smallEigen), abs(h.largeEigen));
-    float large = max(abs(h.smallEigen), abs(h.largeEigen));
-    if (h.smallEigen * h.largeEigen <= 0.0f || small < SPEC_SOLVER_UNSTABLE_RATIO * large)
-      status = SPEC_SOLVER_UNSTABLE;
-  }
-  // The same accuracy decides whether P lies on the part of the surface that exists.
-  if (clipExcess(p, s.point) > slack * s.radius) status = SPEC_SOLVER_NO_REFLECTION;
-  return makeResult(s.point, pathToVertex, state.iterations, status);
+  return classifySolve(p, vertex, state SPEC_REFLECTOR_ARG);
 }
 
 // Solves in the frame centred on the reflector's O: world coordinates are
@@ -214,16 +222,25 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmSta
 // of a unit sphere's radius; relative to O it is 1e-7 of it). A non-finite or
 // huge vertex, eye or O is invalid input, as is a solve whose path length
 // leaves float's range.
-SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
+SPEC_FN bool solvableInputs(SolverParams p, vec3 vertex) {
+  return solvablePoint(vertex) && solvablePoint(vec3(p.eye)) && solvablePoint(vec3(p.origin)) &&
+         solvablePoint(vec3(p.shape));
+}
+
+// `p` in the frame centred on its O.
+SPEC_FN SolverParams paramsAroundOrigin(SolverParams p) {
   vec3 origin = vec3(p.origin);
-  if (!solvablePoint(vertex) || !solvablePoint(vec3(p.eye)) || !solvablePoint(origin) ||
-      !solvablePoint(vec3(p.shape)))
-    return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
   SolverParams local = p;
   local.eye = vec4(vec3(p.eye) - origin, p.eye.w);
   local.origin = vec4(vec3(0.0f), p.origin.w);
   local.shape = vec4(vec3(p.shape) - origin, p.shape.w);
-  SolverResult result = solveAroundOrigin(local, vertex - origin, warmStart SPEC_REFLECTOR_ARG);
+  return local;
+}
+
+SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
+  vec3 origin = vec3(p.origin);
+  if (!solvableInputs(p, vertex)) return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
+  SolverResult result = solveAroundOrigin(paramsAroundOrigin(p), vertex - origin, warmStart SPEC_REFLECTOR_ARG);
   if (result.status != SPEC_SOLVER_INVALID_INPUT)
     result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
   return result;

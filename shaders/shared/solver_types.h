@@ -57,6 +57,14 @@ struct SolverParams {
 // convex closed-form reflector seen from outside ends no_reflection before
 // iterating (solver.h, inEyeShadow); makeSolverParams sets it.
 #define SPEC_SOLVER_SHADOW_EXIT 4u
+// SolverParams::flags: several reflections on a concave mirror (shared/solver_second.h).
+// A saddle of the path length whose Hessian is far from singular is a
+// reflection like a minimum or a maximum (a concave mirror's second image of
+// a vertex usually is one); without this flag every saddle is unstable.
+#define SPEC_SOLVER_SADDLE_REFLECTS 8u
+// The dispatch solves each vertex's second reflection: its result holds the
+// first (solveVertex's) before and the second after (solver_pass.h).
+#define SPEC_SOLVER_SECOND_IMAGE 16u
 // Warm start only when the vertex (and, checked by the host, the eye) moved
 // less than this fraction of its distance from O since the kept answer.
 #define SPEC_SOLVER_WARM_MAX_MOTION 0.05f

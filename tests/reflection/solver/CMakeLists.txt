@@ -5,6 +5,7 @@ specular_add_test(specular_solver_tests
     cube_map_test.cpp
     far_from_origin_test.cpp
     scene_solve_test.cpp
+    second_image_test.cpp
     shadow_exit_test.cpp
     sphere_lens_test.cpp
     sphere_shadow_test.cpp
