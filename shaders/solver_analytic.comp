@@ -11,6 +11,7 @@ layout(local_size_x = 64) in;
 vec4 sampleReflectorCube(vec3 d) { return vec4(1.0f, 0.0f, 0.0f, 0.0f); }
 
 #include "shared/solver.h"
+#include "shared/solver_second.h"
 #include "solver_warm_start.glsl"
 
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { vec4 vertices[]; };  // xyz world
@@ -24,11 +25,15 @@ layout(push_constant) uniform Push { SolverParams params; };
 layout(constant_id = 0) const uint kSolverKind = SPEC_SOLVER_ROBUST;
 layout(constant_id = 1) const uint kReflectorKind = SPEC_REFLECTOR_SPHERE;
 layout(constant_id = 2) const uint kMirrorSide = SPEC_MIRROR_OUTSIDE;
+// The second reflection of each vertex (SPEC_SOLVER_SECOND_IMAGE), its
+// result holding the first before.
+layout(constant_id = 3) const uint kSecondImage = 0u;
 
 void main() {
   uint i = params.counts.y + gl_GlobalInvocationID.x;
   if (i >= params.counts.x) return;
   SolverParams p = params;
   p.kinds.xyz = uvec3(kSolverKind, kReflectorKind, kMirrorSide);
-  results[i] = solveVertexWarm(p, results[i], vertices[i]);  // flags 0: solveVertex
+  if (kSecondImage != 0u) results[i] = solveSecondVertex(p, vertices[i].xyz, results[i]);
+  else results[i] = solveVertexWarm(p, results[i], vertices[i]);  // flags 0: solveVertex
 }

@@ -21,12 +21,15 @@ namespace {
 constexpr uint32_t kLocalSize = 64;  // local_size_x of both solver shaders
 
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule module, uint32_t solver,
-                        uint32_t reflector, uint32_t side, VkPipelineCache cache,
+                        uint32_t reflector, uint32_t side, bool secondImage, VkPipelineCache cache,
                         const VkAllocationCallbacks* callbacks) {
-  const uint32_t kinds[3] = {solver, reflector, side};
-  const VkSpecializationMapEntry entries[3] = {
-      {0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}, {2, 2 * sizeof(uint32_t), sizeof(uint32_t)}};
-  const VkSpecializationInfo specialization{3, entries, sizeof(kinds), kinds};
+  const uint32_t constants[4] = {solver, reflector, side, secondImage ? 1u : 0u};
+  const VkSpecializationMapEntry entries[4] = {{0, 0, sizeof(uint32_t)},
+                                               {1, sizeof(uint32_t), sizeof(uint32_t)},
+                                               {2, 2 * sizeof(uint32_t), sizeof(uint32_t)},
+                                               {3, 3 * sizeof(uint32_t), sizeof(uint32_t)}};
+  // The cube-map shader has no second image: its fourth entry matches no constant.
+  const VkSpecializationInfo specialization{4, entries, sizeof(constants), constants};
   return gpu::createComputePipeline(device, layout, module, &specialization, "main", cache,
                                     callbacks);
 }
@@ -34,6 +37,19 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkShaderModule
 void checkKinds(const gpu_shared::SolverParams& params) {
   if (params.kinds.x > SPEC_SOLVER_RH06 || params.kinds.y > SPEC_REFLECTOR_CUBE_MAP || params.kinds.z > SPEC_MIRROR_INSIDE)
     fail("solver pass", "unknown solver, reflector or mirror kind in SolverParams");
+  if ((params.flags & SPEC_SOLVER_SECOND_IMAGE) &&
+      (params.kinds.y == SPEC_REFLECTOR_CUBE_MAP || params.kinds.z != SPEC_MIRROR_INSIDE))
+    fail("solver pass", "a second reflection is solved on a concave analytic mirror only");
+}
+
+bool secondImage(const gpu_shared::SolverParams& params) { return (params.flags & SPEC_SOLVER_SECOND_IMAGE) != 0; }
+
+// The pass's slot for the variant `params` selects (checked).
+template <typename Pass>
+auto& pipelineFor(Pass& pass, const gpu_shared::SolverParams& params) {
+  checkKinds(params);
+  if (secondImage(params)) return pass.secondImage[params.kinds.y];
+  return pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z];
 }
 
 }  // namespace
@@ -61,33 +77,34 @@ SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll, VkPipeline
     for (uint32_t side = 0; side < 2; ++side) {
       for (uint32_t reflector : {SPEC_REFLECTOR_SPHERE, SPEC_REFLECTOR_ELLIPSOID}) {
         pass.pipelines[solver][reflector][side] =
-            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, cache, cb);
+            makePipeline(device, pass.analyticLayout, analytic, solver, reflector, side, false, cache, cb);
       }
       pass.pipelines[solver][SPEC_REFLECTOR_CUBE_MAP][side] =
           makePipeline(device, pass.cubeMapLayout, cubeMap, solver, SPEC_REFLECTOR_CUBE_MAP, side,
-                       cache, cb);
+                       false, cache, cb);
     }
   }
+  for (uint32_t reflector : {SPEC_REFLECTOR_SPHERE, SPEC_REFLECTOR_ELLIPSOID})
+    pass.secondImage[reflector] = makePipeline(device, pass.analyticLayout, analytic, SPEC_SOLVER_ROBUST, reflector,
+                                               SPEC_MIRROR_INSIDE, true, cache, cb);
   vkDestroyShaderModule(device, analytic, cb);  // the pipelines keep what they need
   vkDestroyShaderModule(device, cubeMap, cb);
   return pass;
 }
 
 bool hasSolverPipeline(const SolverPass& pass, const gpu_shared::SolverParams& params) {
-  checkKinds(params);
-  return pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z] != VK_NULL_HANDLE;
+  return pipelineFor(pass, params) != VK_NULL_HANDLE;
 }
 
 void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::SolverParams& params) {
-  checkKinds(params);
-  VkPipeline& pipeline = pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z];
+  VkPipeline& pipeline = pipelineFor(pass, params);
   if (pipeline) return;
   const bool cube = params.kinds.y == SPEC_REFLECTOR_CUBE_MAP;
   const VkShaderModule module = cube ? gpu::createShaderModule(device, spv_solver_cube_map_comp, pass.callbacks)
                                      : gpu::createShaderModule(device, spv_solver_analytic_comp, pass.callbacks);
   try {
     pipeline = makePipeline(device, cube ? pass.cubeMapLayout : pass.analyticLayout, module, params.kinds.x,
-                            params.kinds.y, params.kinds.z, pass.cache, pass.callbacks);
+                            params.kinds.y, params.kinds.z, secondImage(params), pass.cache, pass.callbacks);
   } catch (...) {
     vkDestroyShaderModule(device, module, pass.callbacks);
     throw;
@@ -103,6 +120,8 @@ void destroySolverPass(VkDevice device, SolverPass& pass) {
         if (pipeline) vkDestroyPipeline(device, pipeline, cb);
     }
   }
+  for (VkPipeline pipeline : pass.secondImage)
+    if (pipeline) vkDestroyPipeline(device, pipeline, cb);
   vkDestroyPipelineLayout(device, pass.analyticLayout, cb);
   vkDestroyPipelineLayout(device, pass.cubeMapLayout, cb);
   vkDestroyDescriptorSetLayout(device, pass.analyticSetLayout, cb);
@@ -158,8 +177,7 @@ void recordSolve(VkCommandBuffer cmd, const SolverPass& pass, const SolverBindin
   if (cube != bindings.cubeMap)
     fail("solver pass", cube ? "a cube-map reflector needs bindings with a cube map"
                              : "an analytic reflector needs bindings without a cube map");
-  checkKinds(params);
-  const VkPipeline pipeline = pass.pipelines[params.kinds.x][params.kinds.y][params.kinds.z];
+  const VkPipeline pipeline = pipelineFor(pass, params);
   if (!pipeline) fail("solver pass", "the variant of SolverParams was not compiled (prepareSolverPipeline)");
   const VkPipelineLayout layout = cube ? pass.cubeMapLayout : pass.analyticLayout;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);

@@ -25,7 +25,11 @@ namespace spec::reflection {
 struct ReflectorCubeMap;
 
 // One pipeline per (solver, reflector evaluation, mirror side): the kinds are
-// specialization constants, so each variant carries only its own code.
+// specialization constants, so each variant carries only its own code. A
+// concave analytic mirror's second reflection (SPEC_SOLVER_SECOND_IMAGE in
+// SolverParams::flags, shared/solver_second.h) has its own two variants: each
+// vertex's result holds its first reflection before that solve and its second
+// after it.
 struct SolverPass {
   VkDescriptorSetLayout analyticSetLayout = VK_NULL_HANDLE;  // bindings 0, 1
   VkDescriptorSetLayout cubeMapSetLayout = VK_NULL_HANDLE;   // bindings 0, 1, 2
@@ -33,6 +37,7 @@ struct SolverPass {
   VkPipelineLayout cubeMapLayout = VK_NULL_HANDLE;
   // [solver SPEC_SOLVER_*][reflector SPEC_REFLECTOR_*][side SPEC_MIRROR_*]
   VkPipeline pipelines[2][3][2] = {};
+  VkPipeline secondImage[2] = {};  // [SPEC_REFLECTOR_SPHERE, SPEC_REFLECTOR_ELLIPSOID]
   uint32_t maxGroupsPerDispatch = 0;
   const VkAllocationCallbacks* callbacks = nullptr;  // the context's, for every object above
   VkPipelineCache cache = VK_NULL_HANDLE;            // the host's, for pipelines compiled later
@@ -40,12 +45,13 @@ struct SolverPass {
 
 // `compileAll`: every variant now (about 5-11 ms each on lavapipe); false:
 // none until prepareSolverPipeline asks for one (a frame uses one or two of
-// the twelve). Its pipelines are created through `cache` (a host's, or none).
+// the fourteen). Its pipelines are created through `cache` (a host's, or none).
 SolverPass createSolverPass(const gpu::Context& ctx, bool compileAll = true, VkPipelineCache cache = VK_NULL_HANDLE);
 void destroySolverPass(VkDevice device, SolverPass& pass);
 
 // Compiles the variant `params` selects when the pass lacks it. Throws
-// spec::Error for unknown kinds. Calls for different variants may run at once
+// spec::Error for unknown kinds, or a second image asked of a cube map or a
+// convex mirror. Calls for different variants may run at once
 // (each writes its own slot).
 void prepareSolverPipeline(VkDevice device, SolverPass& pass, const gpu_shared::SolverParams& params);
 
