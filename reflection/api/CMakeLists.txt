@@ -19,6 +19,7 @@ add_library(specular_reflections
   patch_pass.cpp
   reflector_patches.cpp
   requirements.cpp
+  second_images.cpp
 )
 target_include_directories(specular_reflections PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(specular_reflections

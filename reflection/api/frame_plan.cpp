@@ -19,6 +19,7 @@
 #include "reflection/api/frame_slot.h"
 #include "reflection/api/host_instance.h"
 #include "reflection/api/reflector_patches.h"
+#include "reflection/api/second_images.h"
 #include "engine/base/error.h"
 #include "reflection/shape/ellipsoid_transform.h"
 #include "reflection/shape/sphere_lens.h"
@@ -36,10 +37,11 @@ namespace {
 // four pipelines took about 0.3 s in turn at a one-frame render's start).
 void preparePipelines(SpecularContext_T& c, const FramePlan& plan) {
   std::vector<std::function<void()>> tasks;
-  std::set<std::array<uint32_t, 3>> variants;
+  std::set<std::array<uint32_t, 4>> variants;
   for (const PlannedReflector& x : plan.reflectors) {
     if (!x.onScreen || hasSolverPipeline(c.solverPass, x.params)) continue;
-    if (variants.insert({x.params.kinds.x, x.params.kinds.y, x.params.kinds.z}).second)
+    if (variants.insert({x.params.kinds.x, x.params.kinds.y, x.params.kinds.z, x.params.flags & SPEC_SOLVER_SECOND_IMAGE})
+            .second)
       tasks.push_back([&c, params = x.params] { prepareSolverPipeline(c.gpu.device, c.solverPass, params); });
   }
   addMissingEdgePipelines(c, plan, tasks);
@@ -359,6 +361,7 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
             std::to_string(s.layerCount));
     }
   }
+  addSecondImages(c, plan);
   preparePipelines(c, plan);
   return plan;
 }

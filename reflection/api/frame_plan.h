@@ -62,6 +62,10 @@ struct PlannedReflector {
   uint32_t patch = 0;
   uint32_t maskFirstIndex = 0;
   uint32_t maskIndexCount = 0;
+  // A concave mirror's second image (second_images.h): the entry of its
+  // first, in whose reflected-scene pass it is drawn; kNoFirstImage otherwise.
+  static constexpr uint32_t kNoFirstImage = UINT32_MAX;
+  uint32_t firstImage = kNoFirstImage;
   VkDescriptorSet computeSet = VK_NULL_HANDLE;
   VkDescriptorSet drawSet = VK_NULL_HANDLE;
   SolverBindings solverSet;
@@ -71,6 +75,7 @@ struct PlannedReflector {
   // Its vertices are transformed and solved this frame (not off screen, not
   // a reused solution).
   bool solvesNow() const { return onScreen && !reuseSolution; }
+  bool secondImage() const { return firstImage != kNoFirstImage; }
 };
 
 struct FramePlan {

@@ -16,6 +16,7 @@
 #include "reflection/api/edge_pass.h"
 #include "reflection/api/frame_plan.h"
 #include "reflection/api/patch_pass.h"
+#include "reflection/api/second_images.h"
 #include "reflection/api/temporal_reuse.h"
 
 namespace spec::reflection::api {
@@ -65,7 +66,8 @@ class Recorder {
       }
       const SpecularReflector* lastBackFaces = nullptr;
       for (const PlannedReflector& x : plan_.reflectors) {
-        if (!x.onScreen) continue;
+        // A second image is drawn in its first's passes (second_images.h).
+        if (!x.onScreen || x.secondImage()) continue;
         if (recordDistantCapture(cmd_, c_, plan_, uint32_t(&x - plan_.reflectors.data())))
           recorded("distant capture");
         // A reflector's later patches (patch_pass.h) reuse its back faces.
@@ -175,10 +177,12 @@ class Recorder {
     };
     // A split reflector's later patches start from what its patch 0 found
     // (patch_pass.h): solved after it.
-    solveWhere([](const PlannedReflector& x) { return x.patch <= 1; }, 0);
+    // A concave mirror's second images start from its first's (second_images.h).
+    solveWhere([](const PlannedReflector& x) { return x.patch <= 1 && !x.secondImage(); }, 0);
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
-    recordPatchSolves(cmd_, c_, plan_, patchSets_, [this](const PlannedReflector& x) { return solvedRuns(x); },
-                      solveWhere);
+    const SolvedRuns runs = [this](const PlannedReflector& x) { return solvedRuns(x); };
+    recordPatchSolves(cmd_, c_, plan_, patchSets_, runs, solveWhere);
+    recordSecondImageSolves(cmd_, c_, plan_, runs, solveWhere);
     bindCompute(p_.resultsToWorld);
     for (const PlannedReflector& x : plan_.reflectors) {
       if (!x.solvesNow() || !x.cubeMap) continue;  // analytic ones were solved in world space
@@ -357,8 +361,18 @@ class Recorder {
     else if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
     else vkCmdDraw(cmd_, fromIds ? 3 : reflectorIndexCount(x), 1, 0, 0);
 
-    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.reflected);
     const uint32_t r = uint32_t(&x - plan_.reflectors.data());
+    reflectedTriangles(r);
+    // Its second images into the same depth: the nearest along each ray wins.
+    for (uint32_t second : secondImagesOf(plan_, r)) reflectedTriangles(second);
+    recordDistantEnvironment(cmd_, c_, plan_, r);  // under the exact reflections
+    vkCmdEndRendering(cmd_);
+  }
+
+  // Entry r's reflected triangles: the compacted ones, then the edge pass's.
+  void reflectedTriangles(uint32_t r) {
+    const PlannedReflector& x = plan_.reflectors[r];
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.reflected);
     vkCmdBindIndexBuffer(cmd_, slot_.reflectors[r].compacted.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (uint32_t i = 0; i < f_.instanceCount; ++i) {
       if (i == x.host->instance || !x.solves[i]) continue;
@@ -368,8 +382,6 @@ class Recorder {
                                sizeof(VkDrawIndexedIndirectCommand));
     }
     if (!edges_.empty()) recordEdgeDraws(cmd_, c_, plan_, r, edges_[r], drawPush(x));
-    recordDistantEnvironment(cmd_, c_, plan_, r);  // under the exact reflections
-    vkCmdEndRendering(cmd_);
   }
 
   // mirrorReflectance * reflected radiance added onto the host's colour target.
