@@ -7,6 +7,7 @@ specular_add_test(specular_passes_tests
     edges_test.cpp
     pass_guard_test.cpp
     passes_unit_test.cpp
+    second_image_test.cpp
     passes_scenes.cpp
     pixel_masks.cpp
     tolerances.cpp

@@ -4,8 +4,9 @@
 // For the coarse-contact and bowl scenes of passes_scenes.h writes, as
 // <scene>.<variant>.png with <scene>.<variant>.mask.png (the reflector's
 // pixels): the Embree reference, the exact method with the paper's edges
-// (vertices), clipped (clip) and clipped and refined (refine), and the
-// environment map, infinite (envmap) and box-projected (parallax).
+// (vertices), clipped (clip), clipped and refined (refine) and that with
+// every reflection (all: severalReflections), and the environment map,
+// infinite (envmap) and box-projected (parallax).
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -42,13 +43,15 @@ void renderScene(const gpu::Context& ctx, VkCommandPool pool, const passes_test:
     reflection::ReflectionMethod method;
     SpecularEdges edges;
     bool parallax;
+    bool severalReflections;
   };
   const Variant variants[] = {
-      {"vertices", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_VERTICES, false},
-      {"clip", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_CLIP, false},
-      {"refine", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_CLIP_AND_REFINE, false},
-      {"envmap", reflection::ReflectionMethod::EnvMap, SPECULAR_EDGES_CLIP_AND_REFINE, false},
-      {"parallax", reflection::ReflectionMethod::EnvMap, SPECULAR_EDGES_CLIP_AND_REFINE, true}};
+      {"vertices", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_VERTICES, false, false},
+      {"clip", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_CLIP, false, false},
+      {"refine", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_CLIP_AND_REFINE, false, false},
+      {"all", reflection::ReflectionMethod::Exact, SPECULAR_EDGES_CLIP_AND_REFINE, false, true},
+      {"envmap", reflection::ReflectionMethod::EnvMap, SPECULAR_EDGES_CLIP_AND_REFINE, false, false},
+      {"parallax", reflection::ReflectionMethod::EnvMap, SPECULAR_EDGES_CLIP_AND_REFINE, true, false}};
   for (const Variant& v : variants) {
     reflection::ReflectionRenderOptions options;
     options.width = options.height = size;
@@ -56,6 +59,7 @@ void renderScene(const gpu::Context& ctx, VkCommandPool pool, const passes_test:
     options.method = v.method;
     options.edges = v.edges;
     options.envMap.parallaxCorrected = v.parallax;
+    options.severalReflections = v.severalReflections;
     const reflection::ReflectionFrame frame =
         reflection::renderWithReflections(ctx, pool, t.scene, t.camera, options);
     write(prefix + v.name, frame.image, frame.reflectorMask);
