@@ -18,8 +18,9 @@ target_include_directories(specular_passes_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(specular_passes_tests PRIVATE
   SPECULAR_PASSES_TOLERANCES="${CMAKE_CURRENT_SOURCE_DIR}/tolerances.json")
 
-# Not a test: median frame time of each method on the built-in scene.
-add_executable(specular_passes_timing frame_timing.cpp)
+# Not a test: median frame time of each method on the built-in scene (and the bowl).
+add_executable(specular_passes_timing frame_timing.cpp passes_scenes.cpp)
+target_include_directories(specular_passes_timing PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(specular_passes_timing PRIVATE specular_reflection_frame specular_scene)
 
 # Not a test: the edge-pass figures' images for an outside metric.

@@ -8,7 +8,8 @@
 // exact method with the paper's edges (vertices only), clipped, and clipped
 // and refined (the default), frames taken in turn, with the median ratio of
 // their wall times and what the edge pass did; and so one reflection per
-// vertex against every reflection (severalReflections).
+// vertex against every reflection (severalReflections), on the built-in
+// scene and on the concave bowl of passes_scenes.h.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,7 @@
 #include "engine/image/png_io.h"
 #include "samples/host/iteration_image.h"
 #include "samples/host/reflection_frame.h"
+#include "tests/passes/passes_scenes.h"
 
 namespace {
 
@@ -47,7 +49,7 @@ void compareVariants(const spec::gpu::Context& ctx, VkCommandPool pool, const sp
     renderers[m] = reflection::createReflectionRenderer(ctx, pool, scene, variants[m].options);
     reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);  // warm-up
   }
-  std::vector<std::vector<double>> wall(n), compact(n), ratios(n);
+  std::vector<std::vector<double>> wall(n), solve(n), compact(n), reflected(n), ratios(n);
   std::vector<SpecularEdgeStats> stats(n);
   for (int run = 0; run < runs; ++run) {
     std::vector<double> frameWall(n);
@@ -56,16 +58,20 @@ void compareVariants(const spec::gpu::Context& ctx, VkCommandPool pool, const sp
           reflection::renderReflectionFrame(ctx, pool, renderers[m], camera);
       frameWall[m] = frame.wallMilliseconds;
       wall[m].push_back(frame.wallMilliseconds);
-      for (const gpu::PassTime& pass : frame.passTimes)
+      for (const gpu::PassTime& pass : frame.passTimes) {
         if (pass.name == "compact") compact[m].push_back(pass.milliseconds);
+        if (pass.name == "solve") solve[m].push_back(pass.milliseconds);
+        if (pass.name == "reflection passes") reflected[m].push_back(pass.milliseconds);
+      }
       if (!frame.solves.empty()) stats[m] = frame.solves[0].edges;
     }
     for (size_t m = 0; m < n; ++m) ratios[m].push_back(frameWall[m] / frameWall[0]);
   }
   for (size_t m = 0; m < n; ++m) {
-    std::printf("exact, %s: wall %.2f ms, compaction or edge pass %.2f ms, ratio to %s %.3f (median of "
-                "per-run ratios)",
-                variants[m].name, median(wall[m]), median(compact[m]), variants[0].name, median(ratios[m]));
+    std::printf("exact, %s: wall %.2f ms, solve %.2f ms, compaction or edge pass %.2f ms, back faces to composite "
+                "%.2f ms, ratio to %s %.3f (median of per-run ratios)",
+                variants[m].name, median(wall[m]), median(solve[m]), median(compact[m]), median(reflected[m]),
+                variants[0].name, median(ratios[m]));
     if (stats[m].trianglesListed > 0)
       std::printf("; %u triangles listed, %u refined, %u clipped, %u pieces drawn",
                   stats[m].trianglesListed, stats[m].trianglesRefined, stats[m].trianglesClipped,
@@ -90,6 +96,20 @@ void compareExactVariants(const spec::gpu::Context& ctx, VkCommandPool pool, con
   std::vector<ExactVariant> reflections = {{"one reflection per vertex", base}, {"every reflection", base}};
   reflections[1].options.severalReflections = true;
   compareVariants(ctx, pool, scene, camera, runs, reflections);
+}
+
+// The concave bowl of passes_scenes.h, one reflection per vertex against
+// every reflection (its second images, reflection/api/second_images.h).
+void compareBowl(const spec::gpu::Context& ctx, VkCommandPool pool, uint32_t size, int runs) {
+  const spec::passes_test::TestScene t = spec::passes_test::bowlScene();
+  spec::reflection::ReflectionRenderOptions base;
+  base.width = base.height = size;
+  base.reflectors = t.reflectors;
+  base.keepSolverResults = false;
+  std::vector<ExactVariant> reflections = {{"bowl, one reflection per vertex", base},
+                                           {"bowl, every reflection", base}};
+  reflections[1].options.severalReflections = true;
+  compareVariants(ctx, pool, t.scene, t.camera, runs, reflections);
 }
 
 }  // namespace
@@ -172,6 +192,7 @@ int main(int argc, char** argv) {
     }
     reflection::destroyReflectionRenderer(ctx.device, renderer);
     compareExactVariants(ctx, pool, scene, camera, size, runs);
+    compareBowl(ctx, pool, size, runs);
     vkDestroyCommandPool(ctx.device, pool, nullptr);
     gpu::destroyContext(ctx);
     return 0;
