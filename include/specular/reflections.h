@@ -428,7 +428,18 @@ typedef struct SpecularContextDesc {
    * reflector of its own: the solve, edge pass and reflected-scene draw are
    * repeated per patch (on the built-in teapot about 2.3 times the frame). A
    * frame's SpecularReflector::mesh other than the shape's is one patch.
-   * specularCmdCopySolverResults copies the largest patch's answers. */
+   * specularCmdCopySolverResults copies the largest patch's answers.
+   * A concave sphere or ellipsoid (SpecularReflectorShapeDesc::concave: a bowl) shows a
+   * vertex at two or more points; each frame every vertex gets a second
+   * solve, started where the path length's derivative changes sign along the
+   * great circle through the directions of the eye and the vertex (away from
+   * the first answer), and no second reflection where it finds the first
+   * again; the second image is drawn with the first into one depth buffer, so
+   * the surface nearest along each reflected ray shows. There a saddle of the
+   * path length is a reflection, not unstable (only a near-degenerate one,
+   * near a caustic, is). The solve, edge pass and reflected-scene draw are
+   * repeated for the second image; specularCmdCopySolverResults copies the
+   * first's answers. */
   VkBool32 severalReflections;
 } SpecularContextDesc;
 

@@ -62,7 +62,8 @@ struct ReflectionRenderOptions {
   // Exact: the module's temporal reuse across frames (render_host.h).
   bool warmStart = false;
   bool reuseStaticSolutions = false;
-  // Exact: every visible reflection on a non-convex mesh reflector (render_host.h).
+  // Exact: every visible reflection on a non-convex mesh reflector, a second
+  // on a concave analytic one (render_host.h).
   bool severalReflections = false;
 };
 

@@ -39,8 +39,8 @@ struct RenderHostOptions {
   // The module's temporal reuse (SpecularContextDesc::warmStart, reuseStaticSolutions).
   bool warmStart = false;
   bool reuseStaticSolutions = false;
-  // Every visible reflection of a vertex on a non-convex mesh reflector
-  // (SpecularContextDesc::severalReflections).
+  // Every visible reflection of a vertex on a non-convex mesh reflector, and
+  // a second one on a concave analytic one (SpecularContextDesc::severalReflections).
   bool severalReflections = false;
   uint32_t meshCubeFaceSize = 256;
   VkFormat colorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // engine/render's colour target
