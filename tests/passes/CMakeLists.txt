@@ -10,6 +10,7 @@ specular_add_test(specular_passes_tests
     second_image_test.cpp
     passes_scenes.cpp
     pixel_masks.cpp
+    reference_image.cpp
     tolerances.cpp
   LIBS specular_reflection_frame specular_reference specular_image specular_test_support
        nlohmann_json::nlohmann_json

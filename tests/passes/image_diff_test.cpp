@@ -11,9 +11,9 @@
 #include "engine/image/compare.h"
 #include "engine/image/png_io.h"
 #include "samples/host/reflection_frame.h"
-#include "reflection/reference/reference_renderer.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/passes/pixel_masks.h"
+#include "tests/passes/reference_image.h"
 #include "tests/passes/tolerances.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
@@ -51,13 +51,7 @@ TEST_P(ReflectionImageTest, ExactMatchesReferenceAndBeatsEnvMap) {
   const reflection::ReflectionFrame envMap =
       reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
 
-  reference::ReferenceOptions referenceOptions;
-  referenceOptions.width = referenceOptions.height = sizes.size;
-  referenceOptions.threads = 2;
-  referenceOptions.progress = false;
-  referenceOptions.instanceIds = true;
-  const reference::ReferenceResult expected =
-      reference::renderReference(t.scene, t.camera, referenceOptions);
+  const reference::ReferenceResult expected = referenceImage(t, sizes.size);
 
   const image::Mask mask =
       both(exact.reflectorMask,

@@ -9,11 +9,11 @@
 
 #include "engine/image/compare.h"
 #include "engine/image/png_io.h"
-#include "reflection/reference/reference_renderer.h"
 #include "reflection/solver/cpu_solver.h"
 #include "samples/host/reflection_frame.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/passes/pixel_masks.h"
+#include "tests/passes/reference_image.h"
 #include "tests/passes/tolerances.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
@@ -73,12 +73,7 @@ TEST_F(SecondImageTest, TheBowlShowsTheNearBallTwice) {
   const reflection::ReflectionFrame exact =
       reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
 
-  reference::ReferenceOptions referenceOptions;
-  referenceOptions.width = referenceOptions.height = sizes.size;
-  referenceOptions.threads = 2;
-  referenceOptions.progress = false;
-  referenceOptions.instanceIds = true;
-  const reference::ReferenceResult expected = reference::renderReference(t.scene, t.camera, referenceOptions);
+  const reference::ReferenceResult expected = referenceImage(t, sizes.size);
 
   const image::Mask mask =
       both(exact.reflectorMask, reflection::reflectorMask(t.scene, expected.instanceIds, sizes.size, sizes.size));
