@@ -12,10 +12,10 @@
 
 #include "engine/image/compare.h"
 #include "engine/image/png_io.h"
-#include "reflection/reference/reference_renderer.h"
 #include "samples/host/reflection_frame.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/passes/pixel_masks.h"
+#include "tests/passes/reference_image.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
 
@@ -38,14 +38,7 @@ class EdgesTest : public spec::testing::GpuTest {
     return reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
   }
 
-  static reference::ReferenceResult reference(const TestScene& t) {
-    reference::ReferenceOptions options;
-    options.width = options.height = kSize;
-    options.threads = 2;
-    options.progress = false;
-    options.instanceIds = true;
-    return reference::renderReference(t.scene, t.camera, options);
-  }
+  static reference::ReferenceResult reference(const TestScene& t) { return referenceImage(t, kSize); }
 };
 
 struct Measured {

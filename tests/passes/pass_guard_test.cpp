@@ -17,9 +17,9 @@
 #include "engine/image/compare.h"
 #include "engine/image/png_io.h"
 #include "samples/host/reflection_frame.h"
-#include "reflection/reference/reference_renderer.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/passes/pixel_masks.h"
+#include "tests/passes/reference_image.h"
 #include "tests/passes/tolerances.h"
 #include "tests/support/gpu_test.h"
 #include "tests/support/test_output.h"
@@ -40,12 +40,7 @@ class PassGuardTest : public spec::testing::GpuTest {
     return reflection::renderWithReflections(ctx(), commandPool(), t.scene, t.camera, options);
   }
   static reference::ReferenceResult renderReference(const TestScene& t, uint32_t size) {
-    reference::ReferenceOptions options;
-    options.width = options.height = size;
-    options.threads = 2;
-    options.progress = false;
-    options.instanceIds = true;
-    return reference::renderReference(t.scene, t.camera, options);
+    return referenceImage(t, size);
   }
 };
 
