@@ -12,8 +12,13 @@ namespace spec::reflection {
 
 GpuSolve solveOnGpu(const gpu::Context& ctx, VkCommandPool pool, const SolverPass& pass,
                     const gpu_shared::SolverParams& params, std::span<const glm::vec4> positions,
-                    const GpuReflectorCubeMap* cube, uint32_t repetitions) {
+                    const GpuReflectorCubeMap* cube, uint32_t repetitions,
+                    std::span<const gpu_shared::SolverResult> firstResults) {
   if (params.counts.x != positions.size()) fail("solver", "params.counts.x does not match the vertex count");
+  const bool second = (params.flags & SPEC_SOLVER_SECOND_IMAGE) != 0;
+  if (second != !firstResults.empty() || (second && firstResults.size() != positions.size()))
+    fail("solver", "a second-image solve needs one first result per vertex, any other none");
+  if (second && repetitions != 1) fail("solver", "a second-image solve overwrites its first results: one repetition");
   if (positions.empty()) return {};
   if (repetitions == 0) fail("solver", "at least one repetition");
   const bool needsCube = params.kinds.y == SPEC_REFLECTOR_CUBE_MAP;
@@ -35,6 +40,7 @@ GpuSolve solveOnGpu(const gpu::Context& ctx, VkCommandPool pool, const SolverPas
   });
 
   gpu::uploadToBuffer(ctx, pool, vertices, positions.data(), vertexBytes);
+  if (second) gpu::uploadToBuffer(ctx, pool, results, firstResults.data(), resultBytes);
   const SolverBindings bindings =
       bindSolverBuffers(ctx.device, pass, descriptors, vertices.buffer, results.buffer, needsCube ? cube : nullptr);
   gpu::submitAndWait(ctx, pool, [&](VkCommandBuffer cmd) {

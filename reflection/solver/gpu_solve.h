@@ -22,8 +22,11 @@ struct GpuSolve {
 // Runs the solve `repetitions` times in one submission (for timing; every run
 // writes the same results). params.counts.x must equal positions.size(); a cube
 // map is required for SPEC_REFLECTOR_CUBE_MAP. Throws spec::Error otherwise.
+// With SPEC_SOLVER_SECOND_IMAGE in params.flags, `firstResults` (one per
+// position: solveVertex's answers) fill the results before the solve.
 GpuSolve solveOnGpu(const gpu::Context& ctx, VkCommandPool pool, const SolverPass& pass,
                     const gpu_shared::SolverParams& params, std::span<const glm::vec4> positions,
-                    const GpuReflectorCubeMap* cube = nullptr, uint32_t repetitions = 1);
+                    const GpuReflectorCubeMap* cube = nullptr, uint32_t repetitions = 1,
+                    std::span<const gpu_shared::SolverResult> firstResults = {});
 
 }  // namespace spec::reflection

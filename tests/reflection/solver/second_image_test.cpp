@@ -3,6 +3,7 @@
 // lies on the great circle through the directions of E and V, so a dense
 // search along that circle in double precision finds them all, the yardstick
 // here.
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -159,6 +160,40 @@ TEST(SecondReflection, ASecondImageIsASaddleThatReflects) {
     EXPECT_EQ(again.status, SPEC_SOLVER_UNSTABLE);
     EXPECT_LT(pixels(point(again), point(second)), 1.0);
   }
+}
+
+// Inside a closed ellipsoid the stationary points leave the great circle the
+// starts are taken on: every second found still obeys the law of reflection
+// and differs from the first.
+TEST(SecondReflection, OnAnEllipsoidEverySecondObeysTheLawOfReflection) {
+  reflection::Ellipsoid e;
+  e.radii = glm::vec3(1.0f, 0.8f, 1.2f);
+  const glm::vec3 eye(0.2f, 0.1f, 0.5f);
+  const auto params = reflection::makeSolverParams(
+      reflection::analyticReflector(e, glm::vec3(0.05f, 0.0f, 0.0f), reflection::MirrorSide::Inside),
+      reflection::SolverView{eye, 600.0f}, reflection::SolverOptions{}, 1);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<float> offset(-0.7f, 0.7f);
+  size_t seconds = 0;
+  double worstLaw = 0.0;
+  for (int i = 0; i < 1000; ++i) {
+    const glm::vec3 v(offset(random), offset(random), offset(random));
+    const gpu_shared::SolverResult first = reflection::solveVertexOnCpu(params, v);
+    const gpu_shared::SolverResult second = reflection::solveSecondVertexOnCpu(params, v, first);
+    if (second.status != SPEC_SOLVER_CONVERGED) continue;
+    ++seconds;
+    // The normal of |M x| = 1 at P against the bisector of the ways to E and V.
+    const glm::dvec3 p = point(second);
+    const glm::dvec3 normal = glm::normalize(p / glm::dvec3(e.radii * e.radii));
+    const glm::dvec3 bisector =
+        glm::normalize(glm::normalize(glm::dvec3(eye) - p) + glm::normalize(glm::dvec3(v) - p));
+    worstLaw = std::max(worstLaw, glm::length(glm::cross(bisector, normal)));
+    if (found(first)) {
+      EXPECT_GT(glm::length(point(first) - p), 1e-3);
+    }
+  }
+  EXPECT_GT(seconds, 500u);
+  EXPECT_LT(worstLaw, 1e-3);
 }
 
 TEST(SecondReflection, AVertexOutsideTheMirrorHasNone) {

@@ -137,6 +137,38 @@ TEST_F(SolverPassTest, GpuAgreesWithCpuOnOpenBowl) {
             0u);
 }
 
+TEST_F(SolverPassTest, GpuAgreesWithCpuOnTheSecondImage) {
+  // The open bowl above, each vertex's second reflection (shared/solver_second.h)
+  // from the CPU's first: the compute pass's second-image variant and the twin.
+  auto model =
+      reflection::analyticReflector(reflection::Ellipsoid{}, glm::vec3(0.0f), reflection::MirrorSide::Inside);
+  model.clip = glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
+  auto params = reflection::makeSolverParams(model, reflection::SolverView{glm::vec3(0.0f, 0.3f, 0.4f), 600.0f},
+                                             reflection::SolverOptions{}, 5000);
+  const auto cloud = shellCloud(reflection::Ellipsoid{}, 5000, 0.0f, 0.95f, 59);
+  const auto first = reflection::solveOnCpu(params, cloud);
+  std::vector<gpu_shared::SolverResult> cpu;
+  for (size_t i = 0; i < cloud.size(); ++i)
+    cpu.push_back(reflection::solveSecondVertexOnCpu(params, glm::vec3(cloud[i]), first[i]));
+  params.flags |= SPEC_SOLVER_SECOND_IMAGE;
+  const auto gpu = reflection::solveOnGpu(ctx(), commandPool(), pass_, params, cloud, nullptr, 1, first);
+  size_t sameStatus = 0, far = 0, seconds = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    if (cpu[i].status == gpu.results[i].status) sameStatus++;
+    if (cpu[i].status != SPEC_SOLVER_CONVERGED || gpu.results[i].status != SPEC_SOLVER_CONVERGED) continue;
+    ++seconds;
+    if (glm::length(glm::vec3(cpu[i].pointLength) - glm::vec3(gpu.results[i].pointLength)) > 1e-4f) far++;
+  }
+  std::printf("second image: %zu of %zu statuses equal, %zu converged on both, %zu apart\n", sameStatus,
+              cloud.size(), seconds, far);
+  EXPECT_GE(double(sameStatus), 0.99 * double(cloud.size()));
+  EXPECT_GT(seconds, cloud.size() / 10);  // measured 565: many vertices see the bowl once
+  EXPECT_LE(far, seconds / 1000);
+  // A convex mirror has no second-image variant.
+  params.kinds.z = SPEC_MIRROR_OUTSIDE;
+  EXPECT_THROW(reflection::solveOnGpu(ctx(), commandPool(), pass_, params, cloud, nullptr, 1, first), Error);
+}
+
 TEST_F(SolverPassTest, GpuConvergesFarFromTheOriginAsTheCpuDoes) {
   // The shared solver works relative to O on the GPU too: a unit sphere 1e5
   // from the origin converges as at the origin (before: about 30% of the
