@@ -215,13 +215,7 @@ SPEC_FN SolverResult solveAroundOrigin(SolverParams p, vec3 vertex, vec3 warmSta
   return classifySolve(p, vertex, state SPEC_REFLECTOR_ARG);
 }
 
-// Solves in the frame centred on the reflector's O: world coordinates are
-// subtracted before anything else, so the float precision of every step
-// follows the reflector's size and the distances to it, not the distance from
-// the world origin (at 1e5 from the origin a float step is 0.008, a hundredth
-// of a unit sphere's radius; relative to O it is 1e-7 of it). A non-finite or
-// huge vertex, eye or O is invalid input, as is a solve whose path length
-// leaves float's range.
+// Whether the vertex, E, O and the shape's centre are points the solver can take.
 SPEC_FN bool solvableInputs(SolverParams p, vec3 vertex) {
   return solvablePoint(vertex) && solvablePoint(vec3(p.eye)) && solvablePoint(vec3(p.origin)) &&
          solvablePoint(vec3(p.shape));
@@ -237,6 +231,13 @@ SPEC_FN SolverParams paramsAroundOrigin(SolverParams p) {
   return local;
 }
 
+// Solves in the frame centred on the reflector's O: world coordinates are
+// subtracted before anything else, so the float precision of every step
+// follows the reflector's size and the distances to it, not the distance from
+// the world origin (at 1e5 from the origin a float step is 0.008, a hundredth
+// of a unit sphere's radius; relative to O it is 1e-7 of it). A non-finite or
+// huge vertex, eye or O is invalid input, as is a solve whose path length
+// leaves float's range.
 SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   if (!solvableInputs(p, vertex)) return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);

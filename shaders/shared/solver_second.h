@@ -25,11 +25,12 @@ SPEC_SHARED_BEGIN
 // when none is found; `inside` when V is on the non-reflecting side.
 SPEC_FN SolverResult solveSecondAroundOrigin(SolverParams p, vec3 vertex, SolverResult first SPEC_REFLECTOR_PARAM) {
   vec3 firstPoint = vec3(first.pointLength);
-  // Decided without iterating (V touching or inside the mirror, the eye on its
-  // far side): the same holds for every point of it.
+  // Decided without iterating: V behind the mirror or the eye beyond it (no
+  // point reflects), or V touching it (its own reflection; one elsewhere is
+  // left out).
   if (first.iterations == 0u || first.status == SPEC_SOLVER_INVALID_INPUT || first.status == SPEC_SOLVER_INSIDE) {
-    uint status = first.status == SPEC_SOLVER_INSIDE ? SPEC_SOLVER_INSIDE : SPEC_SOLVER_NO_REFLECTION;
-    return makeResult(firstPoint, first.pointLength.w, 0u, first.status == SPEC_SOLVER_INVALID_INPUT ? first.status : status);
+    bool kept = first.status == SPEC_SOLVER_INSIDE || first.status == SPEC_SOLVER_INVALID_INPUT;
+    return makeResult(firstPoint, first.pointLength.w, 0u, kept ? first.status : SPEC_SOLVER_NO_REFLECTION);
   }
   float eyeDistance = length(vec3(p.eye));
   float vertexDistance = length(vertex);
@@ -83,9 +84,9 @@ SPEC_FN SolverResult solveSecondAroundOrigin(SolverParams p, vec3 vertex, Solver
 }
 
 // solveSecondAroundOrigin in world space, as solveVertexFrom: `first` is
-// solveVertex's answer for the same vertex.
-// Always the robust solver, and a saddle counts as a reflection (a second
-// image usually is one: SPEC_SOLVER_SADDLE_REFLECTS).
+// solveVertex's answer for the same vertex. Always the robust solver, and a
+// saddle counts as a reflection (a second image usually is one:
+// SPEC_SOLVER_SADDLE_REFLECTS).
 SPEC_FN SolverResult solveSecondVertex(SolverParams p, vec3 vertex, SolverResult first SPEC_REFLECTOR_PARAM) {
   p.kinds.x = SPEC_SOLVER_ROBUST;
   p.flags |= SPEC_SOLVER_SADDLE_REFLECTS;
