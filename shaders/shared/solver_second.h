@@ -17,6 +17,10 @@
 
 SPEC_SHARED_BEGIN
 
+// On random vertices in a bowl (the lower half of a sphere, 905 with two or
+// more reflections on it) the second solve found the other in 684 of them
+// from at most 1 bracket, 881 from 2, 902 from 3; 3 from 12 samples: 881,
+// from 48: 905 (the bowl scene's near ball: all from the first bracket).
 #define SPEC_SECOND_CIRCLE_SAMPLES 24u  // 15 degrees apart
 #define SPEC_SECOND_MAX_SOLVES 3u       // brackets solved from at most
 
