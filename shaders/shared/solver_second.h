@@ -38,8 +38,9 @@ SPEC_FN SolverResult solveSecondAroundOrigin(SolverParams p, vec3 vertex, Solver
   }
   float eyeDistance = length(vec3(p.eye));
   float vertexDistance = length(vertex);
-  vec3 u = vec3(p.eye) / eyeDistance;
-  vec3 towardsVertex = vertex / vertexDistance;
+  // As solveAroundOrigin: an eye or vertex at O looks along +z or towards the eye.
+  vec3 u = eyeDistance > 0.0f ? vec3(p.eye) / eyeDistance : vec3(0.0f, 0.0f, 1.0f);
+  vec3 towardsVertex = vertexDistance > 0.0f ? vertex / vertexDistance : u;
   vec3 firstDirection = safeNormalize(firstPoint);
   // The circle's second axis: towards V, else (E, O and V in a line: every
   // great circle through them holds stationary points) towards the first.

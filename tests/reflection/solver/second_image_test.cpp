@@ -196,11 +196,22 @@ TEST(SecondReflection, OnAnEllipsoidEverySecondObeysTheLawOfReflection) {
   EXPECT_LT(worstLaw, 1e-3);
 }
 
-TEST(SecondReflection, AVertexOutsideTheMirrorHasNone) {
+TEST(SecondReflection, AVertexOutsideOrAtTheCentreOrInvalid) {
   const gpu_shared::SolverParams params = bowlParams();
   const glm::vec3 outside(0.0f, -0.2f, 0.0f);  // under the bowl
   const gpu_shared::SolverResult first = reflection::solveVertexOnCpu(params, outside);
   EXPECT_EQ(reflection::solveSecondVertexOnCpu(params, outside, first).status, SPEC_SOLVER_INSIDE);
+  // A vertex at O of a concave ellipsoid: found on a circle through E and the first.
+  reflection::Ellipsoid e;
+  e.radii = glm::vec3(1.0f, 0.8f, 1.2f);
+  const auto ellipsoid = reflection::makeSolverParams(
+      reflection::analyticReflector(e, glm::vec3(0.0f), reflection::MirrorSide::Inside),
+      reflection::SolverView{glm::vec3(0.2f, 0.1f, 0.5f), 600.0f}, reflection::SolverOptions{}, 1);
+  const glm::vec3 atO(0.0f);
+  const gpu_shared::SolverResult second =
+      reflection::solveSecondVertexOnCpu(ellipsoid, atO, reflection::solveVertexOnCpu(ellipsoid, atO));
+  EXPECT_EQ(second.status, SPEC_SOLVER_CONVERGED);
+  EXPECT_TRUE(std::isfinite(second.pointLength.x + second.pointLength.y + second.pointLength.z));
   const glm::vec3 nan(NAN, 0.5f, 0.0f);
   EXPECT_EQ(reflection::solveSecondVertexOnCpu(params, nan, reflection::solveVertexOnCpu(params, nan)).status,
             SPEC_SOLVER_INVALID_INPUT);
