@@ -109,5 +109,38 @@ TEST_F(SecondImageTest, TheBowlShowsTheNearBallTwice) {
   }
 }
 
+// A frame where nothing moved reuses both images' solutions (temporal reuse,
+// reflection/api/temporal_reuse.h): the same picture, its second image
+// included, with no solve recorded.
+TEST_F(SecondImageTest, AStaticFrameReusesBothImages) {
+  const TestScene t = bowlScene();
+  reflection::ReflectionRenderOptions options;
+  options.width = options.height = 96;
+  options.reflectors = t.reflectors;
+  options.severalReflections = true;
+  options.warmStart = true;
+  options.reuseStaticSolutions = true;
+  reflection::ReflectionRenderer renderer = reflection::createReflectionRenderer(ctx(), commandPool(), t.scene, options);
+  const reflection::ReflectionFrame first = reflection::renderReflectionFrame(ctx(), commandPool(), renderer, t.camera);
+  const reflection::ReflectionFrame again = reflection::renderReflectionFrame(ctx(), commandPool(), renderer, t.camera);
+  reflection::destroyReflectionRenderer(device(), renderer);
+  const auto solveTime = [](const reflection::ReflectionFrame& f) {
+    for (const gpu::PassTime& pass : f.passTimes)
+      if (pass.name == "solve") return pass.milliseconds;
+    return -1.0;
+  };
+  std::printf("solve %.3f ms, then %.3f ms reused\n", solveTime(first), solveTime(again));
+  EXPECT_LT(solveTime(again), 0.5 * solveTime(first));
+  ASSERT_EQ(first.image.pixels.size(), again.image.pixels.size());
+  size_t differing = 0;
+  for (size_t i = 0; i < first.image.pixels.size(); ++i) differing += first.image.pixels[i] != again.image.pixels[i];
+  EXPECT_EQ(differing, 0u);
+  size_t secondImage = 0;  // the near ball's second image, blue in the bottom rows
+  for (uint32_t y = uint32_t(0.85f * float(again.image.height)); y < again.image.height; ++y)
+    for (uint32_t x = 0; x < again.image.width; ++x) secondImage += blue(again.image.at(x, y)) ? 1 : 0;
+  std::printf("second image: %zu blue pixels in the reused frame's bottom rows\n", secondImage);
+  EXPECT_GT(secondImage, 50u);  // measured 131 at 96x96; none with one reflection per vertex
+}
+
 }  // namespace
 }  // namespace spec::passes_test
