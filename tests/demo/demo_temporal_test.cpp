@@ -54,12 +54,13 @@ void compare(const gpu_shared::SolverResult& x, const gpu_shared::SolverResult& 
 // Frames 101..107 of the demo, each solved from the arc start and, in a
 // second renderer, warm started from its previous frame. Measured on lavapipe,
 // 2026-12-15 (iterations per vertex converged in both, arc -> warm): kettle
-// 2.98 -> 1.38, chrome sphere 1.02 -> 1.02 and concave mirror 1.01 -> 1.01
+// 2.98 -> 1.38, chrome sphere 1.07 -> 1.07 and concave mirror 1.01 -> 1.01
 // (spheres keep the arc start, see temporal_reuse.cpp); none of those
 // vertices ends more than 0.5 px apart, and none converges from the arc start
-// only. The bounds leave room for a reflector that is not
-// convex, where a vertex can have several reflections and the two starts may
-// find different ones (the teapot body: 3.4% apart).
+// only. The bounds, 0.1% apart and 0.01% converged from the arc start only,
+// leave room for float noise, not for a start that finds another reflection
+// (the teapot body, not convex, put 3.4% apart) nor for a warm start that
+// loses one (without the retry from the arc start, 27 of the kettle's 139,202).
 TEST_F(DemoTemporalTest, WarmStartTakesFewerIterationsAndAgreesWithTheArcStart) {
   constexpr uint32_t kFirst = 100, kFrames = 8;
   DemoRenderer cold(&ctx(), commandPool(), options(false, false));
@@ -85,14 +86,15 @@ TEST_F(DemoTemporalTest, WarmStartTakesFewerIterationsAndAgreesWithTheArcStart) 
     const Agreement& a = reflectors[r];
     const double n = double(std::max<uint64_t>(a.converged, 1));
     std::printf("%s: iterations per vertex converged in both, arc start %.3f, warm start %.3f (%llu vertices); "
-                "more than %.1f px apart %.2f%%; converged from the arc start only %.2f%%\n",
+                "more than %.1f px apart %.3f%%; converged from the arc start only %.3f%% (%llu of %llu)\n",
                 names[r], a.coldIterations / n, a.warmIterations / n, (unsigned long long)a.converged,
                 kAgreePixels, 100.0 * double(a.apart) / n,
-                100.0 * double(a.lostConvergence) / double(std::max<uint64_t>(a.vertices, 1)));
+                100.0 * double(a.lostConvergence) / double(std::max<uint64_t>(a.vertices, 1)),
+                (unsigned long long)a.lostConvergence, (unsigned long long)a.vertices);
     ASSERT_GT(a.converged, 10000u) << names[r];
     EXPECT_LE(a.warmIterations, a.coldIterations) << names[r];
-    EXPECT_LE(double(a.apart), 0.05 * n) << names[r];
-    EXPECT_LE(double(a.lostConvergence), 0.015 * double(a.vertices)) << names[r];
+    EXPECT_LE(double(a.apart), 0.001 * n) << names[r];
+    EXPECT_LE(double(a.lostConvergence), 1.0e-4 * double(a.vertices)) << names[r];
   }
   EXPECT_LT(reflectors[0].warmIterations, 0.6 * reflectors[0].coldIterations) << "the kettle's warm start";
 }
