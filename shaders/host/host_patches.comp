@@ -96,7 +96,14 @@ void main() {
     bool answered = r.status == SPEC_SOLVER_CONVERGED || r.status == SPEC_SOLVER_MAX_ITERATIONS ||
                     r.status == SPEC_SOLVER_UNSTABLE;
     vec3 fromO = r.pointLength.xyz - o;
-    if (answered && dot(fromO, fromO) > 0.0 && (patchesNear(normalize(fromO), 1) & bit) == 0u)
+    // An answer on the patch whose solve ran out of iterations ends the
+    // reflection too: the mesh's normals turn abruptly at the patch's border
+    // (a crease), and a vertex whose reflection would fall on it has no
+    // stationary point on either side, so the solver wanders along the crease.
+    // Its triangles, dropped whole, left holes beside the border; ended
+    // there, the edge pass cuts them where its probes still converge.
+    if (answered && ((dot(fromO, fromO) > 0.0 && (patchesNear(normalize(fromO), 1) & bit) == 0u) ||
+                     r.status == SPEC_SOLVER_MAX_ITERATIONS))
       results[i].status = SPEC_SOLVER_NO_REFLECTION;
     return;
   }

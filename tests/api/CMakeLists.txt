@@ -12,6 +12,7 @@ specular_add_test(specular_api_tests
     api_pass_recorded_test.cpp
     api_requirements_test.cpp
     api_several_reflections_test.cpp
+    api_crease_test.cpp
     api_skip_rules_test.cpp
     api_skip_rect_test.cpp
     api_skip_distant_test.cpp
