@@ -106,7 +106,8 @@ VkDescriptorPool slotPool(PatchPipelines& p, uint32_t slot, uint32_t sets) {
   return pool;
 }
 
-// The pass over the patches after the first (`first` false) or the first.
+// The pass in `mode` (host_patches.comp) over the patches after the first
+// (`first` false) or the first.
 bool recordPass(VkCommandBuffer cmd, SpecularContext_T& c, const FramePlan& plan,
                 const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs, uint32_t mode,
                 bool first) {
@@ -215,8 +216,11 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   // comes before a pass that rewrites patch 0's, with a barrier between.
   if (!recordPass(cmd, c, plan, sets, runs, 0, false)) return;
   barrier();
-  // The start pass's directions are warm starts.
-  solveWhere([](const PlannedReflector& x) { return x.patch > 1; }, SPEC_SOLVER_WARM_USE);
+  // Then patch 0's second start (rewriting the answers the first pass read).
+  recordPass(cmd, c, plan, sets, runs, 2, true);
+  barrier();
+  // The start passes' directions are warm starts.
+  solveWhere([](const PlannedReflector& x) { return x.patch >= 1; }, SPEC_SOLVER_WARM_USE);
   barrier();
   recordPass(cmd, c, plan, sets, runs, 1, false);
   barrier();

@@ -6,9 +6,12 @@
 // pass writes every vertex's start for each other patch as a warm start:
 // patch 0's answer where it lies on the patch, else the patch's candidate
 // whose normal is nearest the half vector of E and V (a vertex with no
-// candidate within 25 degrees is skipped); each is solved from there, and a
-// pass turns an answer outside its patch (by the patch cube, one texel of
-// slack) into no reflection. The
+// candidate within 25 degrees is skipped). Patch 0 is solved again with the
+// others: its answer kept where it converged on patch 0, else from patch 0's
+// candidates (the arc start can end on another patch's reflection while the
+// vertex also reflects on patch 0). Each is solved from there, and a pass
+// turns an answer outside its patch (by the patch cube, one texel of slack),
+// or one that ran out of iterations (at a crease), into no reflection. The
 // mask of a patch draws only its triangles (with an id mask, where no other
 // patch is in front). Internal to reflection/api.
 #include <cstdint>
@@ -41,9 +44,9 @@ using SolveWhere =
     std::function<void(const std::function<bool(const PlannedReflector&)>& which, uint32_t flags)>;
 
 // After the first solve of every reflector that is not a later patch (its
-// writes made visible): the starts, the later patches' solves, then the
-// filters, each step after a barrier, and a barrier after the last (for
-// results to world). Nothing when no reflector is split.
+// writes made visible): the starts, every patch's solve, then the filters,
+// each step after a barrier, and a barrier after the last (for results to
+// world). Nothing when no reflector is split.
 void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& context, const FramePlan& plan,
                        const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs,
                        const SolveWhere& solveWhere);

@@ -5,8 +5,9 @@
 // mode 0 (the patches after the first, after patch 0's solve) writes the
 // start of the patch's solve as a warm start (status converged, its direction
 // in reserved0/1, the vertex's motion 0), or skips a vertex that cannot
-// reflect there; mode 1 turns an answer whose point is not on the patch, and
-// a skipped vertex, into no reflection.
+// reflect there; mode 2 (patch 0, after mode 0) writes patch 0's second
+// start; mode 1 turns an answer whose point is not on the patch, one that ran
+// out of iterations, and a skipped vertex, into no reflection.
 layout(local_size_x = 64) in;
 
 // The solver's header for its types and octahedral map (nothing here samples r).
@@ -81,6 +82,44 @@ uint patchesNear(vec3 d, int reach) {
 // teapot's patches.
 const float kSkipBelow = 0.906;
 
+// The solve of vertex i starts from direction d about O (a warm start: status
+// converged, d in reserved0/1, the vertex's motion 0).
+void startFrom(uint i, vec3 d) {
+  vec2 oct = octahedralEncode(d);
+  results[i].status = SPEC_SOLVER_CONVERGED;
+  results[i].reserved0 = floatBitsToUint(oct.x);
+  results[i].reserved1 = floatBitsToUint(oct.y);
+  local[i].w = 0.0;
+}
+
+// Vertex i (at v) is not solved: the solver turns a vertex with a NaN
+// coordinate away at once (invalid input); its x waits in w for the filter
+// to put back.
+void skip(uint i, vec3 v) { local[i] = vec4(uintBitsToFloat(0x7fc00000u), v.yz, v.x); }
+
+// The start from the patch's candidate whose normal is nearest the half
+// vector of E and V, or no solve when no candidate's normal is near a mirror
+// direction.
+void startFromCandidates(uint i, vec3 v) {
+  vec3 e = push.eye.xyz;
+  float best = -2.0;
+  vec3 start = vec3(0.0);
+  for (uint c = 0u; c < push.candidateCount; ++c) {
+    vec3 p = candidates[2u * (push.candidateFirst + c)].xyz;
+    vec3 n = candidates[2u * (push.candidateFirst + c) + 1u].xyz;
+    vec3 toE = normalize(e - p);
+    vec3 toV = normalize(v - p);
+    if (dot(n, toE) <= 0.0 || dot(n, toV) <= 0.0) continue;
+    float score = dot(normalize(toE + toV), n);
+    if (score > best) {
+      best = score;
+      start = p;
+    }
+  }
+  if (best < kSkipBelow) skip(i, v);
+  else startFrom(i, normalize(start - push.origin.xyz));
+}
+
 void main() {
   uint i = push.first + gl_GlobalInvocationID.x;
   if (i >= push.end) return;
@@ -108,44 +147,25 @@ void main() {
     return;
   }
   vec3 v = local[i].xyz;
-  vec3 e = push.eye.xyz;
+  if (push.mode == 2u) {
+    // Patch 0 again: its answer kept where it converged on the patch, else
+    // a start from the patch's candidates (the arc start can end on another
+    // patch's reflection while the vertex also reflects on this one).
+    SolverResult r = results[i];
+    vec3 fromO = r.pointLength.xyz - o;
+    if (r.status == SPEC_SOLVER_CONVERGED && dot(fromO, fromO) > 0.0 &&
+        (patchesNear(normalize(fromO), 1) & bit) != 0u)
+      startFrom(i, normalize(fromO));
+    else if (r.status == SPEC_SOLVER_INSIDE) skip(i, v);  // no reflection anywhere
+    else if (r.status != SPEC_SOLVER_INVALID_INPUT) startFromCandidates(i, v);
+    return;
+  }
   // Patch 0's answer (from the solver's arc start) where it lies on this patch.
   SolverResult first = firstPatch[i];
   vec3 firstFromO = first.pointLength.xyz - o;
   if ((first.status == SPEC_SOLVER_CONVERGED || first.status == SPEC_SOLVER_MAX_ITERATIONS) &&
-      dot(firstFromO, firstFromO) > 0.0 && (patchesNear(normalize(firstFromO), 0) & bit) != 0u) {
-    vec2 oct = octahedralEncode(normalize(firstFromO));
-    results[i].status = SPEC_SOLVER_CONVERGED;
-    results[i].reserved0 = floatBitsToUint(oct.x);
-    results[i].reserved1 = floatBitsToUint(oct.y);
-    local[i].w = 0.0;
-    return;
-  }
-  // Else the candidate whose normal is nearest the half vector of E and V.
-  float best = -2.0;
-  vec3 start = vec3(0.0);
-  for (uint c = 0u; c < push.candidateCount; ++c) {
-    vec3 p = candidates[2u * (push.candidateFirst + c)].xyz;
-    vec3 n = candidates[2u * (push.candidateFirst + c) + 1u].xyz;
-    vec3 toE = normalize(e - p);
-    vec3 toV = normalize(v - p);
-    if (dot(n, toE) <= 0.0 || dot(n, toV) <= 0.0) continue;
-    float score = dot(normalize(toE + toV), n);
-    if (score > best) {
-      best = score;
-      start = p;
-    }
-  }
-  if (best < kSkipBelow) {
-    // No candidate's normal is near a mirror direction: the solver turns a
-    // vertex with a NaN coordinate away at once (invalid input); its x waits
-    // in w for the filter to put back.
-    local[i] = vec4(uintBitsToFloat(0x7fc00000u), v.yz, v.x);
-    return;
-  }
-  vec2 oct = octahedralEncode(normalize(start - o));
-  results[i].status = SPEC_SOLVER_CONVERGED;
-  results[i].reserved0 = floatBitsToUint(oct.x);
-  results[i].reserved1 = floatBitsToUint(oct.y);
-  local[i].w = 0.0;
+      dot(firstFromO, firstFromO) > 0.0 && (patchesNear(normalize(firstFromO), 0) & bit) != 0u)
+    startFrom(i, normalize(firstFromO));
+  else
+    startFromCandidates(i, v);
 }

@@ -4,8 +4,9 @@
 // and its solve runs out of iterations. With every reflection (a patch per
 // curvature class, bordered by the creases) such an answer ends the patch's
 // reflection, so the edge pass cuts its triangles there instead of dropping
-// them, and fewer holes (black where the reference shows the room) open
-// beside the creases.
+// them; and patch 0 (the body) is solved again from its own candidates where
+// its arc start ended on another patch. Fewer holes (black where the
+// reference shows the room) open beside the creases.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -37,7 +38,7 @@ float brightest(const image::ImageRGBA& image, size_t pixel) {
 
 class ApiCreaseTest : public spec::testing::GpuTest {};
 
-TEST_F(ApiCreaseTest, AnUnconvergedAnswerEndsThePatchsReflectionInsteadOfAHole) {
+TEST_F(ApiCreaseTest, EveryReflectionLeavesFewHolesBesideTheCreases) {
   const scene::Scene builtin = scene::makeBuiltinScene();
   scene::Camera camera = builtin.cameras.front();
   camera.yfovDegrees = 15.0f;
@@ -64,9 +65,11 @@ TEST_F(ApiCreaseTest, AnUnconvergedAnswerEndsThePatchsReflectionInsteadOfAHole) 
   }
   // Measured on lavapipe at 192x192, every reflection: 712 holes, mean
   // 0.0245 with a patch's unconverged answers dropped; 575 and 0.0211 with
-  // them ending the reflection (one reflection per vertex: 625, 0.0273).
-  EXPECT_LT(holes[1], 640u);
-  EXPECT_LT(error[1], 0.0228);
+  // them ending the reflection; 528 and 0.0199 with patch 0 solved again from
+  // its candidates where its arc start ended off the patch (one reflection
+  // per vertex: 625, 0.0273).
+  EXPECT_LT(holes[1], 550u);
+  EXPECT_LT(error[1], 0.0205);
 }
 
 }  // namespace
