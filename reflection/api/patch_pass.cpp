@@ -165,9 +165,19 @@ void addPatchReflectors(FramePlan& plan) {
     x.drawEntry = uint32_t(plan.drawn.size());
     plan.drawn.push_back(sorted);
     const glm::vec3 eye(x.params.eye);  // the reflector's own space
+    const glm::mat4 objectToWorld = plan.objectToWorld[x.host->instance];  // x moves with the pushes below
     for (uint32_t k = patches->count; k-- > 0;) {
       if (k > 0 && !mayFaceTheEye(*patches, k, eye)) continue;
       PlannedReflector entry = plan.reflectors[r];
+      // With the outside-rect rule (cullTriangles), a later patch renders
+      // and culls to its own rectangle, and one off screen is not planned.
+      // Patch 0 keeps the reflector's: the others start from its answers and
+      // reuse the back faces it draws.
+      if (k > 0 && entry.cullTriangles) {
+        entry.screenRect = patchScreenRect(plan.worldToPixels() * objectToWorld, patches->lower[k],
+                                           patches->upper[k], entry.screenRect);
+        if (entry.screenRect.extent.width == 0) continue;
+      }
       entry.patch = k + 1;
       entry.maskFirstIndex = 3 * patches->firstTriangle[k];
       entry.maskIndexCount = 3 * patches->triangleCount[k];

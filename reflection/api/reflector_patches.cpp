@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -93,6 +94,15 @@ PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const 
   for (uint32_t t = 0; t < triangles; ++t) ++split.triangleCount[split.patchOfTriangle[t]];
   for (uint32_t k = 1; k < split.count; ++k)
     split.firstTriangle[k] = split.firstTriangle[k - 1] + split.triangleCount[k - 1];
+  split.lower.assign(split.count, glm::vec3(std::numeric_limits<float>::max()));
+  split.upper.assign(split.count, glm::vec3(std::numeric_limits<float>::lowest()));
+  for (uint32_t t = 0; t < triangles; ++t) {
+    const uint32_t k = split.patchOfTriangle[t];
+    for (int c = 0; c < 3; ++c) {
+      split.lower[k] = glm::min(split.lower[k], position(positions, indices[3 * t + c]));
+      split.upper[k] = glm::max(split.upper[k], position(positions, indices[3 * t + c]));
+    }
+  }
   // Candidates: triangle centres spread evenly through each patch's list.
   split.candidates.assign(size_t(2) * kPatchCandidates * split.count, glm::vec4(0.0f));
   for (uint32_t k = 0; k < split.count; ++k) {
@@ -110,6 +120,24 @@ PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const 
   return split;
 }
 
+VkRect2D patchScreenRect(const glm::mat4& toPixels, const glm::vec3& lower, const glm::vec3& upper,
+                         const VkRect2D& within) {
+  glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p((corner & 1) ? upper.x : lower.x, (corner & 2) ? upper.y : lower.y,
+                      (corner & 4) ? upper.z : lower.z);
+    const glm::vec4 clip = toPixels * glm::vec4(p, 1.0f);
+    if (!(clip.w > 0.0f)) return within;
+    lo = glm::min(lo, glm::vec2(clip) / clip.w);
+    hi = glm::max(hi, glm::vec2(clip) / clip.w);
+  }
+  const glm::vec2 first(float(within.offset.x), float(within.offset.y));
+  const glm::vec2 last = first + glm::vec2(float(within.extent.width), float(within.extent.height));
+  const glm::vec2 x0 = glm::max(glm::floor(lo) - 1.0f, first), x1 = glm::min(glm::ceil(hi) + 1.0f, last);
+  if (!(x1.x > x0.x && x1.y > x0.y)) return {{0, 0}, {0, 0}};
+  return {{int32_t(x0.x), int32_t(x0.y)}, {uint32_t(x1.x - x0.x), uint32_t(x1.y - x0.y)}};
+}
+
 std::shared_ptr<ReflectorPatches> createPatches(SpecularContext_T& c, const SpecularMesh_T& mesh,
                                                 const uint32_t* indices, const PatchSplit& split) {
   const VkDevice device = c.gpu.device;
@@ -121,6 +149,8 @@ std::shared_ptr<ReflectorPatches> createPatches(SpecularContext_T& c, const Spec
   patches->count = split.count;
   patches->firstTriangle = split.firstTriangle;
   patches->triangleCount = split.triangleCount;
+  patches->lower = split.lower;
+  patches->upper = split.upper;
   patches->cpuCandidates = split.candidates;
   const uint32_t triangles = uint32_t(split.order.size());
   const VkDeviceSize indexBytes = VkDeviceSize(triangles) * 3 * sizeof(uint32_t);

@@ -31,6 +31,8 @@ struct PatchSplit {
   std::vector<uint32_t> firstTriangle;     // per patch, in the patch order
   std::vector<uint32_t> triangleCount;     // per patch
   std::vector<uint32_t> order;             // triangles sorted by patch
+  // Per patch, the box of its vertices (object space): the pixels it can cover.
+  std::vector<glm::vec3> lower, upper;
   // kPatchCandidates per patch: (P, patch) then (n, 0), object space.
   std::vector<glm::vec4> candidates;
 };
@@ -44,11 +46,19 @@ struct PatchSplit {
 PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const uint32_t* indices,
                             uint32_t indexCount, float size);
 
+// The pixels of `within` that a patch's box (lower, upper) can cover, one
+// pixel to spare on each side: its corners by `toPixels` (object space to
+// framebuffer pixels times w, w > 0 in front of the eye); `within` itself
+// when part of the box lies behind the eye; 0 x 0 when it covers none.
+VkRect2D patchScreenRect(const glm::mat4& toPixels, const glm::vec3& lower, const glm::vec3& upper,
+                         const VkRect2D& within);
+
 // A split shape's GPU side.
 struct ReflectorPatches {
   const SpecularMesh_T* source = nullptr;  // the mesh split
   uint32_t count = 1;
   std::vector<uint32_t> firstTriangle, triangleCount;
+  std::vector<glm::vec3> lower, upper;  // PatchSplit's
   // The mesh with its triangles in patch order (the host's streams, the
   // module's UINT32 index buffer): the mask of patch k draws its range.
   SpecularMesh_T sorted;

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "engine/scene/procedural.h"
 #include "reflection/api/reflector_patches.h"
@@ -76,6 +77,62 @@ TEST(ReflectorPatches, TheTeapotLidsDomeNeckAndCreaseArePatchesOfTheirOwn) {
   const PatchExtent main = extent(body, s, 0);
   EXPECT_LT(main.minY, 1.0f);
   EXPECT_GT(main.maxRadius, 1.9f);
+}
+
+// Object space to the pixels of a 200x200 target (times w), seen from +z.
+glm::mat4 toPixels(const glm::vec3& eye) {
+  glm::mat4 viewport(1.0f);
+  viewport[0][0] = viewport[1][1] = viewport[3][0] = viewport[3][1] = 100.0f;
+  return viewport * glm::perspective(glm::radians(40.0f), 1.0f, 0.1f, 100.0f) *
+         glm::lookAt(eye, glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+bool inside(const VkRect2D& rect, const glm::vec2& p) {
+  return p.x >= float(rect.offset.x) && p.y >= float(rect.offset.y) &&
+         p.x <= float(rect.offset.x + int32_t(rect.extent.width)) &&
+         p.y <= float(rect.offset.y + int32_t(rect.extent.height));
+}
+
+TEST(ReflectorPatches, ALaterPatchRendersOnlyTheRectangleItsBoxCovers) {
+  const scene::Mesh body = scene::makeTeapot(12).body;
+  const reflection::api::PatchSplit s = split(body);
+  const glm::mat4 pixels = toPixels({0.0f, 2.0f, 9.0f});
+  glm::vec3 lower(1e9f), upper(-1e9f);
+  for (const scene::Vertex& v : body.vertices) {
+    lower = glm::min(lower, v.position);
+    upper = glm::max(upper, v.position);
+  }
+  const VkRect2D target{{0, 0}, {200, 200}};
+  const VkRect2D whole = reflection::api::patchScreenRect(pixels, lower, upper, target);
+  const double wholeArea = double(whole.extent.width) * whole.extent.height;
+  ASSERT_GT(wholeArea, 1000.0);
+  bool neck = false;
+  for (uint32_t k = 1; k < s.count; ++k) {
+    const PatchExtent e = extent(body, s, k);
+    if (!(e.minY > 2.5f && e.maxRadius > 0.5f && e.maxRadius < 0.9f)) continue;
+    neck = true;
+    const VkRect2D rect = reflection::api::patchScreenRect(pixels, s.lower[k], s.upper[k], whole);
+    // Within the teapot's rectangle, a small part of it, holding every vertex of the patch.
+    EXPECT_GE(rect.offset.x, whole.offset.x);
+    EXPECT_GE(rect.offset.y, whole.offset.y);
+    EXPECT_LE(rect.offset.x + rect.extent.width, whole.offset.x + whole.extent.width);
+    EXPECT_LE(rect.offset.y + rect.extent.height, whole.offset.y + whole.extent.height);
+    EXPECT_LT(double(rect.extent.width) * rect.extent.height, 0.25 * wholeArea);
+    for (uint32_t j = 0; j < s.triangleCount[k]; ++j) {
+      const uint32_t t = s.order[s.firstTriangle[k] + j];
+      for (int c = 0; c < 3; ++c) {
+        const glm::vec4 p = pixels * glm::vec4(body.vertices[body.indices[3 * t + c]].position, 1.0f);
+        EXPECT_TRUE(inside(rect, glm::vec2(p) / p.w));
+      }
+    }
+  }
+  EXPECT_TRUE(neck);
+  // A box partly behind the eye keeps the rectangle it is given; one outside it covers nothing.
+  const VkRect2D behind = reflection::api::patchScreenRect(toPixels({0.0f, 1.5f, 0.5f}), lower, upper, whole);
+  EXPECT_EQ(behind.extent.width, whole.extent.width);
+  EXPECT_EQ(behind.extent.height, whole.extent.height);
+  const VkRect2D corner{{0, 0}, {5, 5}};
+  EXPECT_EQ(reflection::api::patchScreenRect(pixels, lower, upper, corner).extent.width, 0u);
 }
 
 TEST(ReflectorPatches, AConvexMeshStaysOnePatch) {
