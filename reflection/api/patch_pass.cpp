@@ -106,7 +106,8 @@ VkDescriptorPool slotPool(PatchPipelines& p, uint32_t slot, uint32_t sets) {
   return pool;
 }
 
-// The pass over the patches after the first (`first` false) or the first.
+// The pass in `mode` (host_patches.comp) over the patches after the first
+// (`first` false) or the first.
 bool recordPass(VkCommandBuffer cmd, SpecularContext_T& c, const FramePlan& plan,
                 const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs, uint32_t mode,
                 bool first) {
@@ -164,9 +165,19 @@ void addPatchReflectors(FramePlan& plan) {
     x.drawEntry = uint32_t(plan.drawn.size());
     plan.drawn.push_back(sorted);
     const glm::vec3 eye(x.params.eye);  // the reflector's own space
+    const glm::mat4 objectToWorld = plan.objectToWorld[x.host->instance];  // x moves with the pushes below
     for (uint32_t k = patches->count; k-- > 0;) {
       if (k > 0 && !mayFaceTheEye(*patches, k, eye)) continue;
       PlannedReflector entry = plan.reflectors[r];
+      // With the outside-rect rule (cullTriangles), a later patch renders
+      // and culls to its own rectangle, and one off screen is not planned.
+      // Patch 0 keeps the reflector's: the others start from its answers and
+      // reuse the back faces it draws.
+      if (k > 0 && entry.cullTriangles) {
+        entry.screenRect = patchScreenRect(plan.worldToPixels() * objectToWorld, patches->lower[k],
+                                           patches->upper[k], entry.screenRect);
+        if (entry.screenRect.extent.width == 0) continue;
+      }
       entry.patch = k + 1;
       entry.maskFirstIndex = 3 * patches->firstTriangle[k];
       entry.maskIndexCount = 3 * patches->triangleCount[k];
@@ -215,8 +226,11 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   // comes before a pass that rewrites patch 0's, with a barrier between.
   if (!recordPass(cmd, c, plan, sets, runs, 0, false)) return;
   barrier();
-  // The start pass's directions are warm starts.
-  solveWhere([](const PlannedReflector& x) { return x.patch > 1; }, SPEC_SOLVER_WARM_USE);
+  // Then patch 0's second start (rewriting the answers the first pass read).
+  recordPass(cmd, c, plan, sets, runs, 2, true);
+  barrier();
+  // The start passes' directions are warm starts.
+  solveWhere([](const PlannedReflector& x) { return x.patch >= 1; }, SPEC_SOLVER_WARM_USE);
   barrier();
   recordPass(cmd, c, plan, sets, runs, 1, false);
   barrier();
