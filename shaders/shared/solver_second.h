@@ -23,6 +23,7 @@ SPEC_SHARED_BEGIN
 // from 48: 905 (the bowl scene's near ball: all from the first bracket).
 #define SPEC_SECOND_CIRCLE_SAMPLES 24u  // 15 degrees apart
 #define SPEC_SECOND_MAX_SOLVES 3u       // brackets solved from at most
+#define SPEC_SECOND_SAME_POINT 1.0e-5f  // of the radius: closer is the first reflection again
 
 // The second reflection relative to O (p around O, as solveAroundOrigin), next
 // to `first` (solveAroundOrigin's answer, also relative to O). No reflection
@@ -79,8 +80,14 @@ SPEC_FN SolverResult solveSecondAroundOrigin(SolverParams p, vec3 vertex, Solver
     spent += state.iterations;
     SolverResult second = classifySolve(p, vertex, state SPEC_REFLECTOR_ARG);
     bool found = second.status == SPEC_SOLVER_CONVERGED || second.status == SPEC_SOLVER_UNSTABLE;
-    // Two answers of one reflection lie within the tolerance of it each.
-    if (found && pixelDistance(p, firstPoint, vec3(second.pointLength)) > 2.0f * p.origin.w) {
+    // Two answers of one reflection lie within the tolerance of it each, and
+    // within float noise of it (SPEC_SECOND_SAME_POINT of the radius: 0.002 px
+    // at a unit sphere 3 away at 512 px, so it bites only for a tolerance
+    // smaller than float resolves).
+    vec3 secondPoint = vec3(second.pointLength);
+    bool apart = pixelDistance(p, firstPoint, secondPoint) > 2.0f * p.origin.w &&
+                 length(secondPoint - firstPoint) > SPEC_SECOND_SAME_POINT * length(firstPoint);
+    if (found && apart) {
       second.iterations = spent;
       return second;
     }

@@ -351,6 +351,22 @@ void writeReproducers(const fs::path& out) {
   eyeAtOrigin.eye[2] = -1.5e-28f;
   writeSolverSeed(out / "solver" / "repro_eye_at_origin_concave", eyeAtOrigin, {{-23.8f, -861.8f, 0.16f}});
 
+  // Eye and vertex almost at O inside a long concave ellipsoid, with a
+  // tolerance of 2.3e-41 px: every float difference between two answers of
+  // one reflection exceeded twice the tolerance, so the second solve gave the
+  // first reflection back as the second.
+  fuzz::SolverFuzzHeader tinyTolerance = sphereHeader();
+  tinyTolerance.side = 1;
+  tinyTolerance.tolerancePx = 2.2958874e-41f;
+  const float longRadii[3] = {523469.5f, 2.15e8f, 2.15e8f}, turned[4] = {0.0f, 0.0f, -0.225f, 0.0f};
+  std::memcpy(tinyTolerance.radii, longRadii, sizeof(longRadii));
+  std::memcpy(tinyTolerance.rotation, turned, sizeof(turned));
+  const float nearO = 6.4096906e-10f;
+  for (int i = 0; i < 3; ++i) tinyTolerance.origin[i] = tinyTolerance.eye[i] = nearO;
+  tinyTolerance.origin[0] = 6.00795e-10f;
+  tinyTolerance.pixelsPerRadian = nearO;
+  writeSolverSeed(out / "solver" / "repro_second_within_float", tinyTolerance, {{nearO, nearO, nearO}});
+
   // A finite eye so far away (1.2e35) that |E - O| overflows to infinity: the
   // direction towards it becomes 0, and the cube-map lookup converts NaN to int.
   fuzz::SolverFuzzHeader farEye = sphereHeader();

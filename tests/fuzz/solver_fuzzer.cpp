@@ -6,7 +6,10 @@
 // that places a reflection (converged, max_iterations, unstable) must be finite;
 // invalid_input is for a non-finite or out-of-range vertex, and only for one;
 // the shadow exit changes nothing but the iterations of no_reflection vertices.
+// On a concave analytic mirror each vertex's second reflection keeps the same
+// contract and, where both are placed, is not the first.
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -173,6 +176,24 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                         (iterated[i].status == SPEC_SOLVER_NO_REFLECTION || iterated[i].status == SPEC_SOLVER_INVALID_INPUT);
     require(exited || std::memcmp(&r, &iterated[i], sizeof(r)) == 0,
             "the shadow exit changed a result that iterating gives", glm::vec3(positions[i]), iterated[i]);
+  }
+  if (header.reflector % spec::fuzz::kFuzzReflectorCount == uint32_t(FuzzReflector::Analytic) &&
+      reflector.side == reflection::MirrorSide::Inside) {
+    spec::gpu_shared::SolverParams second = params;
+    second.flags |= SPEC_SOLVER_SADDLE_REFLECTS;
+    for (size_t i = 0; i < vertexCount; ++i) {
+      const glm::vec3 vertex(positions[i]);
+      const auto r = reflection::solveSecondVertexOnCpu(second, vertex, results[i]);
+      checkResult(vertex, r, solvableParams, paramsMagnitude);
+      // The second keeps more than 1e-5 of the radius from the first, which
+      // world-space floats show unless O lies that far beyond the radius.
+      const glm::vec3 first(results[i].pointLength), origin(params.origin);
+      const float radius = glm::length(first - origin);
+      const bool resolvable = 1.0e-5f * radius > 64.0f * FLT_EPSILON * std::max(radius, largestCoordinate(origin));
+      require(!(r.status == SPEC_SOLVER_CONVERGED && results[i].status == SPEC_SOLVER_CONVERGED && resolvable) ||
+                  glm::vec3(r.pointLength) != first,
+              "the second reflection is the first", vertex, r);
+    }
   }
   return 0;
 }
