@@ -224,16 +224,20 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   };
   // The later patches' sets hold patch 0's answers: every pass over them
   // comes before a pass that rewrites patch 0's, with a barrier between.
-  if (!recordPass(cmd, c, plan, sets, runs, 0, false)) return;
-  barrier();
-  // Then patch 0's second start (rewriting the answers the first pass read).
-  recordPass(cmd, c, plan, sets, runs, 2, true);
+  const bool later = recordPass(cmd, c, plan, sets, runs, 0, false);
+  if (later) barrier();
+  // Then patch 0's second start (rewriting the answers the first pass read),
+  // also when no later patch is planned (all off screen or facing away): its
+  // arc start can still end on theirs.
+  if (!recordPass(cmd, c, plan, sets, runs, 2, true)) return;
   barrier();
   // The start passes' directions are warm starts.
   solveWhere([](const PlannedReflector& x) { return x.patch >= 1; }, SPEC_SOLVER_WARM_USE);
   barrier();
-  recordPass(cmd, c, plan, sets, runs, 1, false);
-  barrier();
+  if (later) {
+    recordPass(cmd, c, plan, sets, runs, 1, false);
+    barrier();
+  }
   recordPass(cmd, c, plan, sets, runs, 1, true);
   barrier();
 }

@@ -3,8 +3,9 @@
 // curvature class, each solved, masked and composited on its own. The teapot
 // body's split finds its lid's dome, neck and crease apart from the body; a
 // convex mesh stays whole; the teapot's picture, its lid above all, comes
-// closer to the Embree reference than with one reflection per vertex; and
-// temporal reuse treats the patches as their one reflector.
+// closer to the Embree reference than with one reflection per vertex; the
+// body alone on screen is still solved again and filtered; and temporal
+// reuse treats the patches as their one reflector.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,8 +13,12 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/gpu/barriers.h"
+#include "engine/gpu/buffer.h"
+#include "engine/render/frame_readback.h"
 #include "engine/scene/procedural.h"
 #include "reflection/api/reflector_patches.h"
+#include "samples/host/world_vertices.h"
 #include "tests/api/api_test_host.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/support/gpu_test.h"
@@ -170,6 +175,53 @@ TEST_F(ApiSeveralReflectionsTest, TheTeapotComesCloserToTheReferenceWithEveryRef
   EXPECT_GT(error[1].pixelCount, 10000u);
   EXPECT_LT(error[1].meanAbsError, 0.02);
   EXPECT_LT(error[1].meanAbsError, 0.5 * error[0].meanAbsError);
+}
+
+// Seen from the side at the height of the belly, the lid and the foot off
+// screen: no patch but the body (patch 0) is planned. Its arc start still
+// ends on the lid for some vertices, and at a crease some solves run out of
+// iterations; patch 0's second solve and filter (an answer off the patch or
+// unconverged is no reflection) must run all the same. They were skipped when
+// no later patch was planned, leaving such answers to be drawn (measured on
+// lavapipe: 527 answers on the lid and 1 unconverged then, none now).
+TEST_F(ApiSeveralReflectionsTest, TheBodyAloneOnScreenIsStillSolvedAgainAndFiltered) {
+  passes_test::TestScene t = passes_test::teapotScene();
+  t.camera.eye = {0.0f, 0.55f, 2.6f};
+  t.camera.target = {0.0f, 0.55f, 0.0f};
+  t.camera.yfovDegrees = 14.0f;
+  const uint32_t count = reflection::worldVertexLayout(t.scene).count;
+  host::RenderHostOptions options;
+  options.severalReflections = true;
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  gpu::Buffer copy = gpu::createBuffer(ctx(), count * sizeof(gpu_shared::SolverResult), 0,
+                                       gpu::MemoryDomain::Readback);
+  VkDeviceSize written = 0;
+  SpecularResult result = SPECULAR_ERROR_INTERNAL;
+  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+    host::recordRenderHost(cmd, host.host, *host.renderer, t.camera, targets, 0);
+    result = specularCmdCopySolverResults(host.host.context, cmd, 0, 0, copy.buffer, 0, &written);
+    gpu::bufferBarrier(cmd, copy.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  };
+  render::renderToImage(ctx(), commandPool(), *host.renderer, t.camera, {&hook, 1});
+  ASSERT_EQ(result, SPECULAR_SUCCESS);
+  ASSERT_EQ(written, count * sizeof(gpu_shared::SolverResult));
+  gpu::invalidateBuffer(device(), copy);
+  const auto* got = static_cast<const gpu_shared::SolverResult*>(copy.mapped);
+  uint32_t converged = 0, onLid = 0, unconverged = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    if (got[i].status == SPEC_SOLVER_MAX_ITERATIONS) ++unconverged;
+    if (got[i].status != SPEC_SOLVER_CONVERGED) continue;
+    ++converged;
+    onLid += got[i].pointLength.y > 0.98f;  // above the rim (Newell's y 2.4 at 0.4 m per unit)
+  }
+  std::printf("patch 0 alone: %u converged, %u of them on the lid, %u unconverged\n", converged, onLid,
+              unconverged);
+  gpu::destroyBuffer(device(), copy);
+  destroyTestHost(device(), host);
+  EXPECT_GT(converged, count / 4);
+  EXPECT_EQ(onLid, 0u);
+  EXPECT_EQ(unconverged, 0u);
 }
 
 // With temporal reuse on, the patches count as their reflector: a static
