@@ -47,7 +47,7 @@ struct PatchPush {
   glm::vec4 eye;
   glm::vec4 origin;
   uint32_t first, end, patchIndex, mode;
-  uint32_t candidateFirst, candidateCount, faceSize, unused;
+  uint32_t candidateFirst, candidateCount, unused0, unused1;
 };
 
 PatchPipelines& pipelines(SpecularContext_T& c) {
@@ -126,7 +126,6 @@ bool recordPass(VkCommandBuffer cmd, SpecularContext_T& c, const FramePlan& plan
     push.mode = mode;
     push.candidateFirst = push.patchIndex * kPatchCandidates;
     push.candidateCount = kPatchCandidates;
-    push.faceSize = x.shape->model.cubeMap->faceSize;
 
     for (const auto& [first, end] : runs(x)) {
       push.first = first;

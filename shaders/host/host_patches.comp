@@ -25,7 +25,7 @@ layout(push_constant) uniform Push {
   uint mode;
   uint candidateFirst;
   uint candidateCount;
-  uint faceSize;  // of the patch cube
+  uint unused1;
   uint unused;
 } push;
 
@@ -39,42 +39,7 @@ layout(std430, set = 0, binding = 4) readonly buffer FirstPatch { SolverResult f
 
 #include "solver_warm_start.glsl"
 
-// The face and texel of direction d, as the cube build's faceDirection.
-ivec3 cubeTexel(vec3 d) {
-  vec3 a = abs(d);
-  uint face;
-  float sc, tc, major;
-  if (a.x >= a.y && a.x >= a.z) {
-    face = d.x > 0.0 ? 0u : 1u;
-    major = a.x;
-    sc = d.x > 0.0 ? -d.z : d.z;
-    tc = -d.y;
-  } else if (a.y >= a.z) {
-    face = d.y > 0.0 ? 2u : 3u;
-    major = a.y;
-    sc = d.x;
-    tc = d.y > 0.0 ? d.z : -d.z;
-  } else {
-    face = d.z > 0.0 ? 4u : 5u;
-    major = a.z;
-    sc = d.z > 0.0 ? d.x : -d.x;
-    tc = -d.y;
-  }
-  float size = float(push.faceSize);
-  vec2 st = (vec2(sc, tc) / major + 1.0) * 0.5 * size;
-  return ivec3(clamp(ivec2(st), ivec2(0), ivec2(int(push.faceSize) - 1)), int(face));
-}
-
-// The patches at d, within `reach` texels (in the same face).
-uint patchesNear(vec3 d, int reach) {
-  ivec3 t = cubeTexel(d);
-  uint bits = 0u;
-  int last = int(push.faceSize) - 1;
-  for (int y = -reach; y <= reach; ++y)
-    for (int x = -reach; x <= reach; ++x)
-      bits |= imageLoad(patchCube, ivec3(clamp(t.xy + ivec2(x, y), ivec2(0), ivec2(last)), t.z)).r;
-  return bits;
-}
+#include "host_patch_cube.glsl"
 
 // The cosine between a candidate's normal and the half vector of E and V
 // below which the vertex has no reflection on the patch to look for: 25
