@@ -26,6 +26,7 @@ specular_add_shaders(specular_shaders
   host/host_edges_analytic.comp
   host/host_edges_classify.comp
   host/host_edges_cube.comp
+  host/host_edges_patch.comp
   host/host_reflector.vert
   host/host_mask_id.frag
   host/host_mask_depth.frag

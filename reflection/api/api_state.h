@@ -161,12 +161,13 @@ struct OwnShadowPass {
 // when a frame first needs them.
 struct EdgePipelines {
   VkDescriptorSetLayout set = VK_NULL_HANDLE;          // set 1 of the pass
-  VkDescriptorSetLayout cubeSet = VK_NULL_HANDLE;      // set 2: a mesh reflector's cube map
+  VkDescriptorSetLayout cubeSet = VK_NULL_HANDLE;      // set 2: a mesh reflector's cube map (and patch cube)
   VkDescriptorSetLayout drawVertices = VK_NULL_HANDLE; // set 3 of the extra draw
   VkPipelineLayout computeLayout = VK_NULL_HANDLE;
   VkPipelineLayout drawLayout = VK_NULL_HANDLE;
   VkPipeline classify = VK_NULL_HANDLE;
   VkPipeline compute[3][2] = {};  // [SPEC_REFLECTOR_*][SPEC_MIRROR_*]
+  VkPipeline patchCompute[2] = {};  // a split mesh reflector's patch: [SPEC_MIRROR_*]
   VkPipeline draw = VK_NULL_HANDLE;
   const VkAllocationCallbacks* callbacks = nullptr;
 };

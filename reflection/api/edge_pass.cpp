@@ -3,6 +3,7 @@
 #include <cstring>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "engine/gpu/barriers.h"
@@ -13,11 +14,13 @@
 #include "host_edges_analytic_comp.spv.h"
 #include "host_edges_classify_comp.spv.h"
 #include "host_edges_cube_comp.spv.h"
+#include "host_edges_patch_comp.spv.h"
 #include "host_reflected_edges_vert.spv.h"
 #include "host_reflected_frag.spv.h"
 #include "reflection/api/api_errors.h"
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/frame_plan.h"
+#include "reflection/api/reflector_patches.h"
 #include "shared/host_edges.h"
 
 namespace spec::reflection::api {
@@ -27,6 +30,7 @@ constexpr VkShaderStageFlags kCompute = VK_SHADER_STAGE_COMPUTE_BIT;
 constexpr VkShaderStageFlags kGraphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr uint32_t kLocalSize = SPEC_HOST_LOCAL_SIZE;
 // Steps of the bisection for the end of a reflection on an edge: 2^-10 of
 // the edge, under a pixel for edges of up to a thousand pixels.
@@ -52,16 +56,30 @@ VkPipeline computePipeline(SpecularContext_T& c, VkPipeline& pipeline, const uin
   return pipeline;
 }
 
-// The second step's pipeline for one reflector kind and mirror side.
-VkPipeline workPipeline(SpecularContext_T& c, uint32_t kind, uint32_t side) {
+// The second step's pipeline for one reflector kind and mirror side, or for
+// a split mesh reflector's later patch (`patch`).
+VkPipeline workPipeline(SpecularContext_T& c, uint32_t kind, uint32_t side, bool patch) {
   const uint32_t kinds[2] = {kind, side};
   const VkSpecializationMapEntry entries[2] = {{0, 0, sizeof(uint32_t)},
                                                {1, sizeof(uint32_t), sizeof(uint32_t)}};
   const VkSpecializationInfo specialization{2, entries, sizeof(kinds), kinds};
-  VkPipeline& pipeline = c.edgePipelines.compute[kind][side];
+  EdgePipelines& e = c.edgePipelines;
+  if (patch) return computePipeline(c, e.patchCompute[side], spv_host_edges_patch_comp, &specialization);
   return kind == SPEC_REFLECTOR_CUBE_MAP
-             ? computePipeline(c, pipeline, spv_host_edges_cube_comp, &specialization)
-             : computePipeline(c, pipeline, spv_host_edges_analytic_comp, &specialization);
+             ? computePipeline(c, e.compute[kind][side], spv_host_edges_cube_comp, &specialization)
+             : computePipeline(c, e.compute[kind][side], spv_host_edges_analytic_comp, &specialization);
+}
+
+// Whether `x` is a split reflector's later patch, cut by host_edges_patch.comp.
+// Patch 0 (the body) is cut as a whole reflector: where its probes run onto
+// a neighbour's reflection across a smooth border (its normals continuous)
+// they are nearly right and fill the pixels up to the neighbour's cut (on
+// the built-in scene the top of the teapot got worse with the test there).
+bool laterPatch(const PlannedReflector& x) { return x.patch > 1; }
+
+// The made pipeline workPipeline gives for `x` (null before it is made).
+VkPipeline madeWorkPipeline(const EdgePipelines& e, const PlannedReflector& x) {
+  return laterPatch(x) ? e.patchCompute[x.params.kinds.z] : e.compute[x.params.kinds.y][x.params.kinds.z];
 }
 
 // The extra triangles' pipeline: the reflected scene's state, its own vertex stage.
@@ -116,8 +134,10 @@ void createEdgeLayouts(SpecularContext_T& c) {
       {SPEC_EDGE_WORK, kStorage, kCompute},      {SPEC_EDGE_DISPATCH, kStorage, kCompute},
       {SPEC_EDGE_STATS, kStorage, kCompute}};
   e.set = gpu::createDescriptorSetLayout(device, bindings, cb);
-  const gpu::DescriptorBinding cube{SPEC_EDGE_CUBE, kSampled, kCompute};
-  e.cubeSet = gpu::createDescriptorSetLayout(device, {&cube, 1}, cb);
+  // The patch cube is written and read for a patch entry alone.
+  const gpu::DescriptorBinding cube[] = {{SPEC_EDGE_CUBE, kSampled, kCompute},
+                                         {SPEC_EDGE_PATCH_CUBE, kStorageImage, kCompute}};
+  e.cubeSet = gpu::createDescriptorSetLayout(device, cube, cb);
   const gpu::DescriptorBinding vertices{SPEC_EDGE_DRAW_VERTICES, kStorage, VK_SHADER_STAGE_VERTEX_BIT};
   e.drawVertices = gpu::createDescriptorSetLayout(device, {&vertices, 1}, cb);
   const VkDescriptorSetLayout computeSets[] = {c.pipelines.meshSet, e.set, e.cubeSet};
@@ -134,6 +154,8 @@ void destroyEdgePipelines(VkDevice device, EdgePipelines& e) {
   for (auto& bySide : e.compute)
     for (VkPipeline pipeline : bySide)
       if (pipeline) vkDestroyPipeline(device, pipeline, cb);
+  for (VkPipeline pipeline : e.patchCompute)
+    if (pipeline) vkDestroyPipeline(device, pipeline, cb);
   if (e.draw) vkDestroyPipeline(device, e.draw, cb);
   if (e.classify) vkDestroyPipeline(device, e.classify, cb);
   if (e.computeLayout) vkDestroyPipelineLayout(device, e.computeLayout, cb);
@@ -174,6 +196,7 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     params.minChordPixels = kMinChordInRefinePixels * c.edges.refinePixels;
     params.cullTriangles = x.cullTriangles ? 1u : 0u;
     params.screenRect = rectCorners(x.screenRect);
+    params.patchBit = x.patch > 1 ? 1u << (x.patch - 1) : 0u;
     std::memcpy(buffers.edgeParams.mapped, &params, sizeof(params));
 
     EdgeSets& s = sets[r];
@@ -193,10 +216,11 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
         .update(device);
     if (x.cubeMap) {
       s.cube = gpu::allocateDescriptorSet(device, slot.pool, e.cubeSet);
-      gpu::DescriptorWriter(s.cube)
-          .image(SPEC_EDGE_CUBE, kSampled, x.shape->cube.image.view,
-                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, x.shape->cube.sampler)
-          .update(device);
+      gpu::DescriptorWriter writer(s.cube);
+      writer.image(SPEC_EDGE_CUBE, kSampled, x.shape->cube.image.view,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, x.shape->cube.sampler);
+      if (laterPatch(x)) writer.image(SPEC_EDGE_PATCH_CUBE, kStorageImage, x.shape->patches->layers, VK_IMAGE_LAYOUT_GENERAL);
+      writer.update(device);
     }
     s.draw = gpu::allocateDescriptorSet(device, slot.pool, e.drawVertices);
     gpu::DescriptorWriter(s.draw)
@@ -211,13 +235,16 @@ void addMissingEdgePipelines(SpecularContext_T& c, const FramePlan& plan,
   if (c.edges.mode == SPECULAR_EDGES_VERTICES) return;
   EdgePipelines& e = c.edgePipelines;
   bool any = false;
-  std::set<std::pair<uint32_t, uint32_t>> kinds;
+  std::set<std::tuple<uint32_t, uint32_t, bool>> kinds;
   for (const PlannedReflector& x : plan.reflectors) {
     if (!x.onScreen) continue;
     any = true;
     const uint32_t kind = x.params.kinds.y, side = x.params.kinds.z;
-    if (!e.compute[kind][side] && kinds.insert({kind, side}).second)
-      tasks.push_back([&c, kind, side] { workPipeline(c, kind, side); });
+    if (!e.compute[kind][side] && kinds.insert({kind, side, false}).second)
+      tasks.push_back([&c, kind, side] { workPipeline(c, kind, side, false); });
+    // A split shape's patches are planned later (addPatchReflectors).
+    if (x.shape && x.shape->patches && !e.patchCompute[side] && kinds.insert({kind, side, true}).second)
+      tasks.push_back([&c, kind, side] { workPipeline(c, kind, side, true); });
   }
   if (!any) return;
   if (!e.classify)
@@ -251,7 +278,7 @@ void recordEdgePass(VkCommandBuffer cmd, const SpecularContext_T& c, const Frame
   // Each other instance's triangles sorted, then the listed ones worked through.
   for (const bool listed : {false, true}) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                      listed ? e.compute[x.params.kinds.y][x.params.kinds.z] : e.classify);
+                      listed ? madeWorkPipeline(e, x) : e.classify);
     for (uint32_t i = 0; i < plan.frame->instanceCount; ++i) {
       if (i == x.host->instance || !x.solves[i]) continue;  // not in itself, nor what it cannot show
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, e.computeLayout, 0, 1,

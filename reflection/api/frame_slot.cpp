@@ -168,7 +168,8 @@ void prepareFrameSlot(const SpecularContext_T& c, FrameSlot& slot, const SlotNee
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
          (5 + 5 + 2 + 11 + 1) * slot.poolReflectors + 4 * slot.poolMeshes + 1},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         (4 + 1 + 1) * slot.poolReflectors + slot.poolTextures}};
+         (4 + 1 + 1) * slot.poolReflectors + slot.poolTextures},
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, slot.poolReflectors}};  // the edge pass's patch cube
     slot.pool = gpu::createDescriptorPool(device, sets, sizes, ctx.allocationCallbacks);
   } else {
     VK_CHECK(vkResetDescriptorPool(device, slot.pool, 0));

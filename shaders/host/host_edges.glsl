@@ -16,7 +16,8 @@
 // neither goes to the compacted index list; the rest is written as extra
 // vertices (shared/host_edges.h), drawn by host_reflected_edges.vert.
 // The includer defines kReflectorKind, kMirrorSide, sampleReflectorCube and
-// includes shared/solver.h first.
+// includes shared/solver.h first; for a split reflector's later patch also
+// SPEC_EDGE_PATCH_TEST and host_patch_cube.glsl.
 #include "shared/host_api.h"
 #include "shared/host_edges.h"
 
@@ -105,6 +106,13 @@ Corner solvedFrom(vec3 x, vec3 barycentric, vec3 start) {
   } else if (!onReflectingSide(p, vertexDistance, atVertex.radius)) {
     c.status = SPEC_SOLVER_INSIDE;
   }
+#ifdef SPEC_EDGE_PATCH_TEST
+  // A later patch: an answer off the patch (by the patch cube, one texel of
+  // slack, as the patch filter's) is another patch's reflection.
+  if (c.status == SPEC_SOLVER_CONVERGED && dot(s.point, s.point) > 0.0 &&
+      (patchesNear(normalize(s.point), 1) & edge.patchBit) == 0u)
+    c.status = SPEC_SOLVER_NO_REFLECTION;
+#endif
   c.pointLength = vec4((edge.localToWorld * vec4(s.point + origin, 1.0)).xyz,
                        length(vertex - s.point) * edge.lengthScale);
   return c;
@@ -286,6 +294,29 @@ void clip(Piece t) {
   }
 }
 
+#ifdef SPEC_EDGE_PATCH_TEST
+// A triangle whose vertices all reflect off a thin patch (a crease), which
+// can lie between their answers: each edge's midpoint solved from the mean
+// of its ends' answers; where one reflects on the patch, the triangle is
+// split at the midpoints into four pieces, which clip cuts round them.
+bool probeCrossings(Piece t) {
+  Corner m[3];
+  bool any = false;
+  [[dont_unroll]] for (uint k = 0u; k < 3u; ++k) {
+    Corner a = t.c[k], b = t.c[(k + 1u) % 3u];
+    m[k] = solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
+                      safeNormalize(reflectionDirection(a) + reflectionDirection(b)));
+    any = any || reflects(m[k].status);
+  }
+  if (!any) return false;
+  pushPiece(piece(t.c[0], m[0], m[2], 1u, 1u, 1u));
+  pushPiece(piece(m[0], t.c[1], m[1], 1u, 1u, 1u));
+  pushPiece(piece(m[2], m[1], t.c[2], 1u, 1u, 1u));
+  pushPiece(piece(m[0], m[1], m[2], 1u, 1u, 1u));
+  return true;
+}
+#endif
+
 void main() {
   gInstance = instances[push.instance];
   gCommand = push.command;
@@ -306,13 +337,19 @@ void main() {
     good += reflects(r.status) ? 1u : 0u;
     ended += ends(r.status) ? 1u : 0u;
   }
-  if (good == 0u || good + ended < 3u) return;  // no reflection, or one not solved: dropped
-
   gWhole = good == 3u;
   gTop = 0u;
   gEmitted = 0u;
   gRefined = false;
-  pushPiece(t);
+#ifdef SPEC_EDGE_PATCH_TEST
+  if (good == 0u && ended == 3u) {
+    if (!probeCrossings(t)) return;
+  } else
+#endif
+  {
+    if (good == 0u || good + ended < 3u) return;  // no reflection, or one not solved: dropped
+    pushPiece(t);
+  }
   for (uint handled = 0u; gTop > 0u; ++handled) {
     --gTop;
     Piece p = gStack[gTop];

@@ -36,7 +36,13 @@ void main() {
     ended += ends(r.status) ? 1u : 0u;
     at[k] = pixel(r.pointLength.xyz);
   }
-  if (good == 0u || good + ended < 3u) return;
+  // A thin patch can lie between the answers of a triangle's vertices,
+  // which all reflect off it: the pass probes its edges where they reflect
+  // over the patch's rectangle (NaN or behind the eye: not over it).
+  bool crossing = edge.patchBit != 0u && good == 0u && ended == 3u && at[0].x < 1.0e30 &&
+                  at[1].x < 1.0e30 && at[2].x < 1.0e30 &&
+                  reflectedTriangleCovers(at[0], at[1], at[2], edge.screenRect);
+  if (!crossing && (good == 0u || good + ended < 3u)) return;
   bool listed = good < 3u;
   for (uint k = 0u; k < 3u && !listed && edge.refineLevels > 0u; ++k)
     listed = testedChord(at[k], at[(k + 1u) % 3u]);

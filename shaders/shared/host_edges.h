@@ -16,7 +16,7 @@ SPEC_SHARED_BEGIN
 // to be tested), and host_edges_*.comp works through that list alone, so its
 // invocations do alike work (llvmpipe runs 8 in step).
 
-// What the edge pass needs of one reflector in one frame (368 bytes).
+// What the edge pass needs of one reflector in one frame (384 bytes).
 struct HostEdgeParams {
   SolverParams solver;   // as the vertex solve (in the reflector's space)
   mat4 localToWorld;     // that space -> world (identity for an analytic reflector)
@@ -31,6 +31,12 @@ struct HostEdgeParams {
   uint cullTriangles;    // 1: a triangle drawn as it is that covers no pixel centre of
                          // screenRect is dropped (host_reflected_cull.glsl)
   vec4 screenRect;       // the reflector's pixels lie in x0 <= x < x1, y0 <= y < y1
+  uint patchBit;         // a later patch of a split reflector (host_edges_patch.comp): 1 << the
+                         // patch; its triangles with every vertex reflecting off the patch,
+                         // over its rectangle, are probed at their edges' midpoints; else 0
+  uint unused0;
+  uint unused1;
+  uint unused2;
 };
 
 // One vertex of an extra reflected triangle (32 bytes): a point of the source
@@ -56,8 +62,10 @@ SPEC_SHARED_END
 #define SPEC_EDGE_WORK 8         // uint[]: per instance, its triangles for the edge pass
 #define SPEC_EDGE_DISPATCH 9     // uvec4[] per instance: VkDispatchIndirectCommand, then the count
 #define SPEC_EDGE_STATS 10       // uvec4: SpecularEdgeStats of the frame (all instances)
-// Set 2 of the edge pass (mesh reflectors only): the reflector's cube map.
+// Set 2 of the edge pass (mesh reflectors only): the reflector's cube map,
+// and for a later patch the patch cube (r32ui 2D array: 1 << the patch at each texel).
 #define SPEC_EDGE_CUBE 0
+#define SPEC_EDGE_PATCH_CUBE 1
 // Set 3 of the extra draw: the extra vertices.
 #define SPEC_EDGE_DRAW_VERTICES 0
 

@@ -4,9 +4,11 @@
 // and its solve runs out of iterations. With every reflection (a patch per
 // curvature class, bordered by the creases) such an answer ends the patch's
 // reflection, so the edge pass cuts its triangles there instead of dropping
-// them; and patch 0 (the body) is solved again from its own candidates where
-// its arc start ended on another patch. Fewer holes (black where the
-// reference shows the room) open beside the creases.
+// them; patch 0 (the body) is solved again from its own candidates where
+// its arc start ended on another patch; and a later patch's edge pass cuts
+// at the patch's border and probes the triangles whose vertices all reflect
+// off a thin patch. Fewer holes (black where the reference shows the room)
+// open beside the creases.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -65,11 +67,14 @@ TEST_F(ApiCreaseTest, EveryReflectionLeavesFewHolesBesideTheCreases) {
   }
   // Measured on lavapipe at 192x192, every reflection: 712 holes, mean
   // 0.0245 with a patch's unconverged answers dropped; 575 and 0.0211 with
-  // them ending the reflection; 528 and 0.0199 with patch 0 solved again from
-  // its candidates where its arc start ended off the patch (one reflection
-  // per vertex: 625, 0.0273).
-  EXPECT_LT(holes[1], 550u);
-  EXPECT_LT(error[1], 0.0205);
+  // them ending the reflection; 531 and 0.0200 with patch 0 solved again from
+  // its candidates where its arc start ended off the patch; then, in a later
+  // patch's edge pass, 548 and 0.0194 with the probes off the patch ending
+  // its reflection, 508 and 0.01945 with the triangles whose vertices all
+  // reflect off it probed at their edges' midpoints, 525 and 0.0188 with both
+  // (one reflection per vertex: 625, 0.0273).
+  EXPECT_LT(holes[1], 540u);
+  EXPECT_LT(error[1], 0.0192);
 }
 
 }  // namespace
