@@ -297,15 +297,23 @@ void clip(Piece t) {
 #ifdef SPEC_EDGE_PATCH_TEST
 // A triangle whose vertices all reflect off a thin patch (a crease), which
 // can lie between their answers: each edge's midpoint solved from the mean
-// of its ends' answers; where one reflects on the patch, the triangle is
-// split at the midpoints into four pieces, which clip cuts round them.
+// of its ends' answers where that direction meets the patch within 2 texels
+// (else left unsolved, no reflection: on the built-in scene the test halved
+// the cost the probes added, the picture the same); where one reflects on
+// the patch, the triangle is split at the midpoints into four pieces, which
+// clip cuts round them.
 bool probeCrossings(Piece t) {
   Corner m[3];
   bool any = false;
   [[dont_unroll]] for (uint k = 0u; k < 3u; ++k) {
     Corner a = t.c[k], b = t.c[(k + 1u) % 3u];
-    m[k] = solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
-                      safeNormalize(reflectionDirection(a) + reflectionDirection(b)));
+    vec3 start = safeNormalize(reflectionDirection(a) + reflectionDirection(b));
+    m[k] = a;
+    m[k].x = 0.5 * (a.x + b.x);
+    m[k].barycentric = 0.5 * (a.barycentric + b.barycentric);
+    m[k].pointLength = 0.5 * (a.pointLength + b.pointLength);
+    m[k].status = SPEC_SOLVER_NO_REFLECTION;
+    if ((patchesNear(start, 2) & edge.patchBit) != 0u) m[k] = solvedFrom(m[k].x, m[k].barycentric, start);
     any = any || reflects(m[k].status);
   }
   if (!any) return false;
