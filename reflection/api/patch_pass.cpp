@@ -11,7 +11,6 @@
 #include "reflection/api/api_pipelines.h"
 #include "reflection/api/frame_plan.h"
 #include "reflection/api/reflector_patches.h"
-#include "reflection/solver/reflector_cube_map.h"
 
 namespace spec::reflection::api {
 

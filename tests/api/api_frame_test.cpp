@@ -91,21 +91,9 @@ TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheCpuTwin) {
   }
 
   TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize);
-  gpu::Buffer copy = gpu::createBuffer(ctx(), expected.size() * sizeof(gpu_shared::SolverResult), 0,
-                                       gpu::MemoryDomain::Readback);
-  VkDeviceSize written = 0;
-  SpecularResult result = SPECULAR_ERROR_INTERNAL;
-  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
-    host::recordRenderHost(cmd, host.host, *host.renderer, t.camera, targets, 0);
-    result = specularCmdCopySolverResults(host.host.context, cmd, 0, 0, copy.buffer, 0, &written);
-    gpu::bufferBarrier(cmd, copy.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  };
-  render::renderToImage(ctx(), commandPool(), *host.renderer, t.camera, {&hook, 1});
-  ASSERT_EQ(result, SPECULAR_SUCCESS);
-  ASSERT_EQ(written, expected.size() * sizeof(gpu_shared::SolverResult));
-  gpu::invalidateBuffer(device(), copy);
-  const auto* got = static_cast<const gpu_shared::SolverResult*>(copy.mapped);
+  const std::vector<gpu_shared::SolverResult> got =
+      solverResultsOf(ctx(), commandPool(), host, t.camera, expected.size());
+  ASSERT_EQ(got.size(), expected.size());
   size_t sameStatus = 0, converged = 0;
   float worst = 0.0f;
   size_t compared = 0;
@@ -127,7 +115,6 @@ TEST_F(ApiFrameTest, SolverResultsCopyMatchesTheCpuTwin) {
   // 0.25 px tolerance: about 5 mm at this 4 m distance and 128 px over 40
   // degrees.
   EXPECT_LT(worst, 5e-3f);
-  gpu::destroyBuffer(device(), copy);
   destroyTestHost(device(), host);
 }
 

@@ -13,9 +13,6 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "engine/gpu/barriers.h"
-#include "engine/gpu/buffer.h"
-#include "engine/render/frame_readback.h"
 #include "engine/scene/procedural.h"
 #include "reflection/api/reflector_patches.h"
 #include "samples/host/world_vertices.h"
@@ -193,21 +190,9 @@ TEST_F(ApiSeveralReflectionsTest, TheBodyAloneOnScreenIsStillSolvedAgainAndFilte
   host::RenderHostOptions options;
   options.severalReflections = true;
   TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
-  gpu::Buffer copy = gpu::createBuffer(ctx(), count * sizeof(gpu_shared::SolverResult), 0,
-                                       gpu::MemoryDomain::Readback);
-  VkDeviceSize written = 0;
-  SpecularResult result = SPECULAR_ERROR_INTERNAL;
-  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
-    host::recordRenderHost(cmd, host.host, *host.renderer, t.camera, targets, 0);
-    result = specularCmdCopySolverResults(host.host.context, cmd, 0, 0, copy.buffer, 0, &written);
-    gpu::bufferBarrier(cmd, copy.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-  };
-  render::renderToImage(ctx(), commandPool(), *host.renderer, t.camera, {&hook, 1});
-  ASSERT_EQ(result, SPECULAR_SUCCESS);
-  ASSERT_EQ(written, count * sizeof(gpu_shared::SolverResult));
-  gpu::invalidateBuffer(device(), copy);
-  const auto* got = static_cast<const gpu_shared::SolverResult*>(copy.mapped);
+  const std::vector<gpu_shared::SolverResult> got = solverResultsOf(ctx(), commandPool(), host, t.camera, count);
+  destroyTestHost(device(), host);
+  ASSERT_EQ(got.size(), count);
   uint32_t converged = 0, onLid = 0, unconverged = 0;
   for (uint32_t i = 0; i < count; ++i) {
     if (got[i].status == SPEC_SOLVER_MAX_ITERATIONS) ++unconverged;
@@ -217,8 +202,6 @@ TEST_F(ApiSeveralReflectionsTest, TheBodyAloneOnScreenIsStillSolvedAgainAndFilte
   }
   std::printf("patch 0 alone: %u converged, %u of them on the lid, %u unconverged\n", converged, onLid,
               unconverged);
-  gpu::destroyBuffer(device(), copy);
-  destroyTestHost(device(), host);
   EXPECT_GT(converged, count / 4);
   EXPECT_EQ(onLid, 0u);
   EXPECT_EQ(unconverged, 0u);

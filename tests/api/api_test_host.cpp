@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/gpu/barriers.h"
 #include "engine/gpu/buffer.h"
 
 namespace spec::api_test {
@@ -55,6 +56,30 @@ Frame renderFrame(const gpu::Context& ctx, VkCommandPool pool, TestHost& t,
   };
   render::RenderedFrame rendered = render::renderToImage(ctx, pool, *t.renderer, camera, {&hook, 1});
   return {std::move(rendered.image), std::move(rendered.instanceIds)};
+}
+
+std::vector<gpu_shared::SolverResult> solverResultsOf(const gpu::Context& ctx, VkCommandPool pool,
+                                                      TestHost& t, const scene::Camera& camera,
+                                                      size_t count) {
+  const VkDeviceSize bytes = count * sizeof(gpu_shared::SolverResult);
+  gpu::Buffer copy = gpu::createBuffer(ctx, bytes, 0, gpu::MemoryDomain::Readback);
+  VkDeviceSize written = 0;
+  SpecularResult result = SPECULAR_ERROR_INTERNAL;
+  const render::FrameHook hook = [&](VkCommandBuffer cmd, const render::FrameTargets& targets) {
+    host::recordRenderHost(cmd, t.host, *t.renderer, camera, targets, 0);
+    result = specularCmdCopySolverResults(t.host.context, cmd, 0, 0, copy.buffer, 0, &written);
+    gpu::bufferBarrier(cmd, copy.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+  };
+  render::renderToImage(ctx, pool, *t.renderer, camera, {&hook, 1});
+  std::vector<gpu_shared::SolverResult> results;
+  if (result == SPECULAR_SUCCESS && written == bytes) {
+    gpu::invalidateBuffer(ctx.device, copy);
+    const auto* got = static_cast<const gpu_shared::SolverResult*>(copy.mapped);
+    results.assign(got, got + count);
+  }
+  gpu::destroyBuffer(ctx.device, copy);
+  return results;
 }
 
 image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance, uint32_t size) {

@@ -5,6 +5,7 @@
 // a host engine moves them (its instance buffer and the module's instance
 // list, no re-upload of geometry).
 #include <memory>
+#include <vector>
 
 #include "engine/gpu/context.h"
 #include "engine/image/compare.h"
@@ -14,6 +15,7 @@
 #include "engine/scene/scene.h"
 #include "reflection/reference/reference_renderer.h"
 #include "samples/host/render_host.h"
+#include "shared/solver_types.h"
 
 namespace spec::api_test {
 
@@ -43,6 +45,14 @@ struct Frame {
 // One frame (shadow, forward, the module in slot `frameSlot`), read back.
 Frame renderFrame(const gpu::Context& ctx, VkCommandPool pool, TestHost& host,
                   const scene::Camera& camera, uint32_t frameSlot = 0);
+
+// The solver results of the host's first reflector (its largest patch when
+// split) in one frame of `camera` in slot 0, by specularCmdCopySolverResults:
+// `count` of them (the frame's world vertices); empty when the copy fails or
+// writes another size.
+std::vector<gpu_shared::SolverResult> solverResultsOf(const gpu::Context& ctx, VkCommandPool pool,
+                                                      TestHost& host, const scene::Camera& camera,
+                                                      size_t count);
 
 // Pixels whose instance id (index + 1) is `instance`; size x size.
 image::Mask idMask(const std::vector<uint32_t>& ids, uint32_t instance, uint32_t size);
