@@ -298,8 +298,9 @@ void clip(Piece t) {
 // A triangle whose vertices all reflect off a thin patch (a crease), which
 // can lie between their answers: each edge's midpoint solved from the mean
 // of its ends' answers where that direction meets the patch within 2 texels
-// (else left unsolved, no reflection: on the built-in scene the test took
-// 45 of the 105 ms the probes added on lavapipe, the picture the same);
+// (else left unsolved, no reflection: on the built-in scene at 512x512 the
+// same picture, and the edge pass of every reflection at 303 against 348 ms,
+// specular_passes_timing's medians on lavapipe);
 // where one reflects on the patch, the triangle is split at the midpoints
 // into four pieces, which clip cuts round them.
 bool probeCrossings(Piece t) {
