@@ -106,15 +106,25 @@ Corner solvedFrom(vec3 x, vec3 barycentric, vec3 start) {
   } else if (!onReflectingSide(p, vertexDistance, atVertex.radius)) {
     c.status = SPEC_SOLVER_INSIDE;
   }
-#ifdef SPEC_EDGE_PATCH_TEST
-  // A later patch: an answer off the patch (by the patch cube, one texel of
-  // slack, as the patch filter's) is another patch's reflection.
-  if (c.status == SPEC_SOLVER_CONVERGED && dot(s.point, s.point) > 0.0 &&
-      (patchesNear(normalize(s.point), 1) & edge.patchBit) == 0u)
-    c.status = SPEC_SOLVER_NO_REFLECTION;
-#endif
   c.pointLength = vec4((edge.localToWorld * vec4(s.point + origin, 1.0)).xyz,
                        length(vertex - s.point) * edge.lengthScale);
+  return c;
+}
+
+// A later patch's probe whose answer lies off the patch (by the patch cube,
+// one texel of slack, as the patch filter's) is no reflection: it is
+// another patch's. Only the midpoints of refine and probeCrossings are
+// tested: across a crease a refined midpoint on the neighbour's reflection
+// bent the edge onto it (the teapot's foot showed bands a few pixels low),
+// while a bisection probe there is nearly right across a border where the
+// normals are continuous and fills pixels up to the neighbour's cut (with
+// the bisections tested too, mean FLIP over the built-in teapot 0.0568,
+// without 0.0551).
+Corner patchTested(Corner c) {
+#ifdef SPEC_EDGE_PATCH_TEST
+  if (reflects(c.status) && (patchesNear(reflectionDirection(c), 1) & edge.patchBit) == 0u)
+    c.status = SPEC_SOLVER_NO_REFLECTION;
+#endif
   return c;
 }
 
@@ -128,8 +138,8 @@ bool splitEdge(Corner a, Corner b, uint depth, out Corner m) {
   vec2 pb = pixel(b.pointLength.xyz);
   if (!testedChord(pa, pb)) return false;
   // a.x + b.x is b.x + a.x in float: both triangles beside the edge get the same point.
-  m = solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
-                 safeNormalize(reflectionDirection(a) + reflectionDirection(b)));
+  m = patchTested(solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
+                             safeNormalize(reflectionDirection(a) + reflectionDirection(b))));
   // On a mesh reflector (star-shaped, not convex: a teapot's neck) a
   // midpoint without a reflection between two with one is a fold, where the
   // reflection goes on at another point, not its end: keep the chord there.
@@ -314,7 +324,8 @@ bool probeCrossings(Piece t) {
     m[k].barycentric = 0.5 * (a.barycentric + b.barycentric);
     m[k].pointLength = 0.5 * (a.pointLength + b.pointLength);
     m[k].status = SPEC_SOLVER_NO_REFLECTION;
-    if ((patchesNear(start, 2) & edge.patchBit) != 0u) m[k] = solvedFrom(m[k].x, m[k].barycentric, start);
+    if ((patchesNear(start, 2) & edge.patchBit) != 0u)
+      m[k] = patchTested(solvedFrom(m[k].x, m[k].barycentric, start));
     any = any || reflects(m[k].status);
   }
   if (!any) return false;

@@ -2,13 +2,12 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
 // The edge pass (host_edges.glsl) for a later patch of a split mesh
-// reflector (reflection/api/patch_pass.h), as host_edges_cube.comp, but every
-// probe obeys the patch filter's test: an answer off the patch (by the patch
-// cube, one texel of slack) is no reflection, so the patch's cut ends at its
-// border instead of running onto another patch's reflection (across a crease,
-// a wrong one: the teapot's foot showed bands drawn a few pixels low). And a
-// thin patch (a crease) can lie between the answers of a triangle's three
-// vertices, all off it: such a triangle is probed at its edges' midpoints.
+// reflector (reflection/api/patch_pass.h), as host_edges_cube.comp, but a
+// refined edge's midpoint obeys the patch filter's test (an answer off the
+// patch, by the patch cube with one texel of slack, is no reflection: across
+// a crease the neighbour's is a wrong one), and a thin patch (a crease) can
+// lie between the answers of a triangle's three vertices, all off it: such a
+// triangle is probed at its edges' midpoints (patchTested, probeCrossings).
 #include "shared/host_edges.h"
 
 layout(set = 2, binding = SPEC_EDGE_CUBE) uniform samplerCube reflectorCube;
