@@ -16,7 +16,8 @@
 // neither goes to the compacted index list; the rest is written as extra
 // vertices (shared/host_edges.h), drawn by host_reflected_edges.vert.
 // The includer defines kReflectorKind, kMirrorSide, sampleReflectorCube and
-// includes shared/solver.h first.
+// includes shared/solver.h first; for a split reflector's later patch also
+// SPEC_EDGE_PATCH_TEST and host_patch_cube.glsl.
 #include "shared/host_api.h"
 #include "shared/host_edges.h"
 
@@ -110,6 +111,23 @@ Corner solvedFrom(vec3 x, vec3 barycentric, vec3 start) {
   return c;
 }
 
+// A later patch's probe whose answer lies off the patch (by the patch cube,
+// one texel of slack, as the patch filter's) is no reflection: it is
+// another patch's. Only the midpoints of refine and probeCrossings are
+// tested: across a crease a refined midpoint on the neighbour's reflection
+// bent the edge onto it (the teapot's foot showed bands a few pixels low),
+// while a bisection probe there is nearly right across a border where the
+// normals are continuous and fills pixels up to the neighbour's cut (with
+// the bisections tested too, mean FLIP over the built-in teapot 0.0568,
+// without 0.0551).
+Corner patchTested(Corner c) {
+#ifdef SPEC_EDGE_PATCH_TEST
+  if (reflects(c.status) && (patchesNear(reflectionDirection(c), 1) & edge.patchBit) == 0u)
+    c.status = SPEC_SOLVER_NO_REFLECTION;
+#endif
+  return c;
+}
+
 // Whether the edge a -> b (both reflecting) is split at its midpoint `m`:
 // its reflection leaves the chord there by more than refinePixels, or ends
 // between a and b (then the halves are cut).
@@ -120,8 +138,8 @@ bool splitEdge(Corner a, Corner b, uint depth, out Corner m) {
   vec2 pb = pixel(b.pointLength.xyz);
   if (!testedChord(pa, pb)) return false;
   // a.x + b.x is b.x + a.x in float: both triangles beside the edge get the same point.
-  m = solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
-                 safeNormalize(reflectionDirection(a) + reflectionDirection(b)));
+  m = patchTested(solvedFrom(0.5 * (a.x + b.x), 0.5 * (a.barycentric + b.barycentric),
+                             safeNormalize(reflectionDirection(a) + reflectionDirection(b))));
   // On a mesh reflector (star-shaped, not convex: a teapot's neck) a
   // midpoint without a reflection between two with one is a fold, where the
   // reflection goes on at another point, not its end: keep the chord there.
@@ -286,6 +304,39 @@ void clip(Piece t) {
   }
 }
 
+#ifdef SPEC_EDGE_PATCH_TEST
+// A triangle whose vertices all reflect off a thin patch (a crease), which
+// can lie between their answers: each edge's midpoint solved from the mean
+// of its ends' answers where that direction meets the patch within 2 texels
+// (else left unsolved, no reflection: on the built-in scene at 512x512 the
+// same picture, and the edge pass of every reflection at 303 against 348 ms,
+// specular_passes_timing's medians on lavapipe);
+// where one reflects on the patch, the triangle is split at the midpoints
+// into four pieces, which clip cuts round them.
+bool probeCrossings(Piece t) {
+  Corner m[3];
+  bool any = false;
+  [[dont_unroll]] for (uint k = 0u; k < 3u; ++k) {
+    Corner a = t.c[k], b = t.c[(k + 1u) % 3u];
+    vec3 start = safeNormalize(reflectionDirection(a) + reflectionDirection(b));
+    m[k] = a;
+    m[k].x = 0.5 * (a.x + b.x);
+    m[k].barycentric = 0.5 * (a.barycentric + b.barycentric);
+    m[k].pointLength = 0.5 * (a.pointLength + b.pointLength);
+    m[k].status = SPEC_SOLVER_NO_REFLECTION;
+    if ((patchesNear(start, 2) & edge.patchBit) != 0u)
+      m[k] = patchTested(solvedFrom(m[k].x, m[k].barycentric, start));
+    any = any || reflects(m[k].status);
+  }
+  if (!any) return false;
+  pushPiece(piece(t.c[0], m[0], m[2], 1u, 1u, 1u));
+  pushPiece(piece(m[0], t.c[1], m[1], 1u, 1u, 1u));
+  pushPiece(piece(m[2], m[1], t.c[2], 1u, 1u, 1u));
+  pushPiece(piece(m[0], m[1], m[2], 1u, 1u, 1u));
+  return true;
+}
+#endif
+
 void main() {
   gInstance = instances[push.instance];
   gCommand = push.command;
@@ -306,13 +357,19 @@ void main() {
     good += reflects(r.status) ? 1u : 0u;
     ended += ends(r.status) ? 1u : 0u;
   }
-  if (good == 0u || good + ended < 3u) return;  // no reflection, or one not solved: dropped
-
   gWhole = good == 3u;
   gTop = 0u;
   gEmitted = 0u;
   gRefined = false;
-  pushPiece(t);
+#ifdef SPEC_EDGE_PATCH_TEST
+  if (good == 0u && ended == 3u) {
+    if (!probeCrossings(t)) return;
+  } else
+#endif
+  {
+    if (good == 0u || good + ended < 3u) return;  // no reflection, or one not solved: dropped
+    pushPiece(t);
+  }
   for (uint handled = 0u; gTop > 0u; ++handled) {
     --gTop;
     Piece p = gStack[gTop];

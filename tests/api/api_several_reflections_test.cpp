@@ -3,8 +3,9 @@
 // curvature class, each solved, masked and composited on its own. The teapot
 // body's split finds its lid's dome, neck and crease apart from the body; a
 // convex mesh stays whole; the teapot's picture, its lid above all, comes
-// closer to the Embree reference than with one reflection per vertex; and
-// temporal reuse treats the patches as their one reflector.
+// closer to the Embree reference than with one reflection per vertex; the
+// body alone on screen is still solved again and filtered; and temporal
+// reuse treats the patches as their one reflector.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,7 @@
 
 #include "engine/scene/procedural.h"
 #include "reflection/api/reflector_patches.h"
+#include "samples/host/world_vertices.h"
 #include "tests/api/api_test_host.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/support/gpu_test.h"
@@ -170,6 +172,39 @@ TEST_F(ApiSeveralReflectionsTest, TheTeapotComesCloserToTheReferenceWithEveryRef
   EXPECT_GT(error[1].pixelCount, 10000u);
   EXPECT_LT(error[1].meanAbsError, 0.02);
   EXPECT_LT(error[1].meanAbsError, 0.5 * error[0].meanAbsError);
+}
+
+// Seen from the side at the height of the belly, the lid and the foot off
+// screen: no patch but the body (patch 0) is planned. Its arc start still
+// ends on the lid for some vertices, and at a crease some solves run out of
+// iterations; patch 0's second solve and filter (an answer off the patch or
+// unconverged is no reflection) must run all the same. They were skipped when
+// no later patch was planned, leaving such answers to be drawn (measured on
+// lavapipe: 527 answers on the lid and 1 unconverged then, none now).
+TEST_F(ApiSeveralReflectionsTest, TheBodyAloneOnScreenIsStillSolvedAgainAndFiltered) {
+  passes_test::TestScene t = passes_test::teapotScene();
+  t.camera.eye = {0.0f, 0.55f, 2.6f};
+  t.camera.target = {0.0f, 0.55f, 0.0f};
+  t.camera.yfovDegrees = 14.0f;
+  const uint32_t count = reflection::worldVertexLayout(t.scene).count;
+  host::RenderHostOptions options;
+  options.severalReflections = true;
+  TestHost host = createTestHost(ctx(), commandPool(), t.scene, kSize, options);
+  const std::vector<gpu_shared::SolverResult> got = solverResultsOf(ctx(), commandPool(), host, t.camera, count);
+  destroyTestHost(device(), host);
+  ASSERT_EQ(got.size(), count);
+  uint32_t converged = 0, onLid = 0, unconverged = 0;
+  for (uint32_t i = 0; i < count; ++i) {
+    if (got[i].status == SPEC_SOLVER_MAX_ITERATIONS) ++unconverged;
+    if (got[i].status != SPEC_SOLVER_CONVERGED) continue;
+    ++converged;
+    onLid += got[i].pointLength.y > 0.98f;  // above the rim (Newell's y 2.4 at 0.4 m per unit)
+  }
+  std::printf("patch 0 alone: %u converged, %u of them on the lid, %u unconverged\n", converged, onLid,
+              unconverged);
+  EXPECT_GT(converged, count / 4);
+  EXPECT_EQ(onLid, 0u);
+  EXPECT_EQ(unconverged, 0u);
 }
 
 // With temporal reuse on, the patches count as their reflector: a static
