@@ -41,6 +41,8 @@ namespace {
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr uint32_t kLocalSize = 64;  // host_patches.comp
+// Each invocation of a workgroup reads one of the patch's candidates (host_patches.comp).
+static_assert(kLocalSize == kPatchCandidates);
 
 struct PatchPush {
   glm::vec4 eye;

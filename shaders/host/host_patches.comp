@@ -62,19 +62,39 @@ void startFrom(uint i, vec3 d) {
 // to put back.
 void skip(uint i, vec3 v) { local[i] = vec4(uintBitsToFloat(0x7fc00000u), v.yz, v.x); }
 
+// The patch's candidates, read once per workgroup (one per invocation: as
+// many as the workgroup's size): each with the way to the eye, which is the
+// same for every vertex, and whether its normal faces the eye (w 1).
+shared vec3 candidateP[gl_WorkGroupSize.x];
+shared vec3 candidateN[gl_WorkGroupSize.x];
+shared vec4 candidateToE[gl_WorkGroupSize.x];
+
+void loadCandidates() {
+  uint c = gl_LocalInvocationID.x;
+  if (c < push.candidateCount) {
+    vec3 p = candidates[2u * (push.candidateFirst + c)].xyz;
+    vec3 n = candidates[2u * (push.candidateFirst + c) + 1u].xyz;
+    vec3 toE = normalize(push.eye.xyz - p);
+    candidateP[c] = p;
+    candidateN[c] = n;
+    candidateToE[c] = vec4(toE, dot(n, toE) > 0.0 ? 1.0 : 0.0);
+  }
+  barrier();
+}
+
 // The start from the patch's candidate whose normal is nearest the half
 // vector of E and V, or no solve when no candidate's normal is near a mirror
 // direction.
 void startFromCandidates(uint i, vec3 v) {
-  vec3 e = push.eye.xyz;
   float best = -2.0;
   vec3 start = vec3(0.0);
   for (uint c = 0u; c < push.candidateCount; ++c) {
-    vec3 p = candidates[2u * (push.candidateFirst + c)].xyz;
-    vec3 n = candidates[2u * (push.candidateFirst + c) + 1u].xyz;
-    vec3 toE = normalize(e - p);
+    if (candidateToE[c].w == 0.0) continue;  // turned away from the eye
+    vec3 p = candidateP[c];
+    vec3 n = candidateN[c];
+    vec3 toE = candidateToE[c].xyz;
     vec3 toV = normalize(v - p);
-    if (dot(n, toE) <= 0.0 || dot(n, toV) <= 0.0) continue;
+    if (dot(n, toV) <= 0.0) continue;
     float score = dot(normalize(toE + toV), n);
     if (score > best) {
       best = score;
@@ -86,6 +106,7 @@ void startFromCandidates(uint i, vec3 v) {
 }
 
 void main() {
+  if (push.mode != 1u) loadCandidates();  // before any invocation returns
   uint i = push.first + gl_GlobalInvocationID.x;
   if (i >= push.end) return;
   vec3 o = push.origin.xyz;
