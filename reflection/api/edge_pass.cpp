@@ -196,7 +196,7 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     params.minChordPixels = kMinChordInRefinePixels * c.edges.refinePixels;
     params.cullTriangles = x.cullTriangles ? 1u : 0u;
     params.screenRect = rectCorners(x.screenRect);
-    params.patchBit = x.patch > 1 ? 1u << (x.patch - 1) : 0u;
+    params.patchBit = laterPatch(x) ? 1u << (x.patch - 1) : 0u;
     std::memcpy(buffers.edgeParams.mapped, &params, sizeof(params));
 
     EdgeSets& s = sets[r];

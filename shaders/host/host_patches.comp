@@ -25,8 +25,8 @@ layout(push_constant) uniform Push {
   uint mode;
   uint candidateFirst;
   uint candidateCount;
+  uint unused0;
   uint unused1;
-  uint unused;
 } push;
 
 layout(std430, set = 0, binding = 0) buffer Local { vec4 local[]; };

@@ -231,6 +231,13 @@ SPEC_FN SolverParams paramsAroundOrigin(SolverParams p) {
   return local;
 }
 
+// A result solved around O back in world space (invalid input has no point to move).
+SPEC_FN SolverResult resultInWorld(SolverResult result, vec3 origin) {
+  if (result.status != SPEC_SOLVER_INVALID_INPUT)
+    result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
+  return result;
+}
+
 // Solves in the frame centred on the reflector's O: world coordinates are
 // subtracted before anything else, so the float precision of every step
 // follows the reflector's size and the distances to it, not the distance from
@@ -241,10 +248,8 @@ SPEC_FN SolverParams paramsAroundOrigin(SolverParams p) {
 SPEC_FN SolverResult solveVertexFrom(SolverParams p, vec3 vertex, vec3 warmStart SPEC_REFLECTOR_PARAM) {
   vec3 origin = vec3(p.origin);
   if (!solvableInputs(p, vertex)) return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
-  SolverResult result = solveAroundOrigin(paramsAroundOrigin(p), vertex - origin, warmStart SPEC_REFLECTOR_ARG);
-  if (result.status != SPEC_SOLVER_INVALID_INPUT)
-    result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
-  return result;
+  return resultInWorld(solveAroundOrigin(paramsAroundOrigin(p), vertex - origin, warmStart SPEC_REFLECTOR_ARG),
+                       origin);
 }
 
 SPEC_FN SolverResult solveVertex(SolverParams p, vec3 vertex SPEC_REFLECTOR_PARAM) {

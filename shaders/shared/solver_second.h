@@ -106,10 +106,8 @@ SPEC_FN SolverResult solveSecondVertex(SolverParams p, vec3 vertex, SolverResult
   if (!solvableInputs(p, vertex)) return makeResult(vec3(0.0f), 0.0f, 0u, SPEC_SOLVER_INVALID_INPUT);
   SolverResult local = first;
   local.pointLength = vec4(vec3(first.pointLength) - origin, first.pointLength.w);
-  SolverResult result = solveSecondAroundOrigin(paramsAroundOrigin(p), vertex - origin, local SPEC_REFLECTOR_ARG);
-  if (result.status != SPEC_SOLVER_INVALID_INPUT)
-    result.pointLength = vec4(vec3(result.pointLength) + origin, result.pointLength.w);
-  return result;
+  return resultInWorld(solveSecondAroundOrigin(paramsAroundOrigin(p), vertex - origin, local SPEC_REFLECTOR_ARG),
+                       origin);
 }
 
 SPEC_SHARED_END

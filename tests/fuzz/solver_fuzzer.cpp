@@ -177,8 +177,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     require(exited || std::memcmp(&r, &iterated[i], sizeof(r)) == 0,
             "the shadow exit changed a result that iterating gives", glm::vec3(positions[i]), iterated[i]);
   }
-  if (header.reflector % spec::fuzz::kFuzzReflectorCount == uint32_t(FuzzReflector::Analytic) &&
-      reflector.side == reflection::MirrorSide::Inside) {
+  if (!reflector.cubeMap && reflector.side == reflection::MirrorSide::Inside) {
     spec::gpu_shared::SolverParams second = params;
     second.flags |= SPEC_SOLVER_SADDLE_REFLECTS;
     for (size_t i = 0; i < vertexCount; ++i) {
