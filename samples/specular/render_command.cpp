@@ -51,6 +51,8 @@ const char* kRenderHelp =
     "                         vertex (one, default)\n"
     "  --envmap-size N        envmap: cube face size, 8..4096 (default 256)\n"
     "  --parallax             envmap: box-projected (parallax-corrected) lookup\n"
+    "  --shadow-size N        shadow map texels a side per light layer, 16..8192 (default\n"
+    "                         1024); the reference's shadows are exact\n"
     "  --bounces N            embree: mirror bounces followed per path, 0..16 (default 1)\n"
     "  --threads N            embree: CPU threads, 0 = all cores (default 0)\n"
     "%s"
@@ -73,7 +75,7 @@ int runRender(const std::vector<std::string>& argv) {
   for (const std::string& name : outputOptionNames()) valueOptions.push_back(name);
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
   for (const char* name :
-       {"--size", "--method", "--edges", "--reflections", "--envmap-size", "--bounces", "--threads", "--device"})
+       {"--size", "--method", "--edges", "--reflections", "--envmap-size", "--shadow-size", "--bounces", "--threads", "--device"})
     valueOptions.push_back(name);
   const Arguments args(argv, valueOptions, {"--compare", "--parallax", "--cpu", "--validate", "--help"});
   if (args.has("--help")) {
@@ -105,6 +107,8 @@ int runRender(const std::vector<std::string>& argv) {
       args.choice("--reflections", {"all", "one"}).value_or("one") == "all";
   options.envMap.faceSize = uint32_t(args.integer("--envmap-size", 8, 4096).value_or(options.envMap.faceSize));
   options.envMap.parallaxCorrected = args.has("--parallax");
+  options.renderer.shadows.resolution =
+      uint32_t(args.integer("--shadow-size", 16, 8192).value_or(options.renderer.shadows.resolution));
   args.integer("--bounces", 0, 16);
   args.integer("--threads", 0, 1024);
   args.integer("--device", 0, 64);

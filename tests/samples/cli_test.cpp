@@ -33,7 +33,8 @@ TEST(SpecularCli, HelpDescribesEveryRenderOption) {
   const CliRun run = runCli({"render", "--help"});
   EXPECT_EQ(run.exitCode, 0);
   for (const char* option : {"--scene", "--size", "--eye", "--target", "--up", "--fov", "--camera", "--out",
-                             "--out-mask", "--method", "--validate", "--device", "--exposure", "--tonemap"})
+                             "--out-mask", "--method", "--validate", "--device", "--exposure", "--tonemap",
+                             "--shadow-size"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
   EXPECT_EQ(run.out.find("--cpu"), std::string::npos) << "--cpu is solve's alone";
   const CliRun solve = runCli({"solve", "--help"});
@@ -87,6 +88,8 @@ TEST(SpecularCli, NonsenseOptionValuesAreUsageErrors) {
       {{"render", "--threads", "1.5", "--out", out}, "--threads 1.5"},
       {{"render", "--threads", " 2", "--out", out}, "--threads  2"},
       {{"render", "--envmap-size", "100000", "--out", out}, "--envmap-size 100000"},
+      {{"render", "--shadow-size", "8", "--out", out}, "--shadow-size 8"},
+      {{"render", "--shadow-size", "16384", "--out", out}, "--shadow-size 16384"},
       {{"render", "--size", "100000x100000", "--out", out}, "--size 100000x100000"},
       {{"render", "--size", "512x", "--out", out}, "--size 512x"},
       {{"render", "--size", "512x512x2", "--out", out}, "--size 512x512x2"},
@@ -226,6 +229,31 @@ TEST(SpecularCli, BuiltinSceneRasterMatchesReferenceCoverageAndBrightness) {
   for (uint8_t v : reflector.values) masked += v;
   EXPECT_GT(masked / pixels, 0.02) << "the teapot body is visible";
   EXPECT_LT(masked / pixels, 0.5);
+}
+
+// --shadow-size sets the host's shadow maps: the raster's shadows come closer
+// to the reference's exact ones as the maps get finer.
+TEST(SpecularCli, FinerShadowMapsComeCloserToTheReference) {
+  const std::string folder = freshTestFolder("shadow_size");
+  const std::string reference = folder + "/reference.exr";
+  const CliRun referenceRun = runCli({"render", "--scene", "builtin", "--size", "160x120", "--method",
+                                      "embree", "--bounces", "0", "--out", reference});
+  ASSERT_EQ(referenceRun.exitCode, 0) << referenceRun.err;
+  const image::ImageRGBA b = image::readExr(reference);
+  double error[2] = {0, 0};
+  const char* sizes[2] = {"32", "2048"};
+  for (int k = 0; k < 2; ++k) {
+    const std::string raster = folder + "/raster" + sizes[k] + ".exr";
+    const CliRun run = runCli({"render", "--scene", "builtin", "--size", "160x120", "--method", "none",
+                               "--shadow-size", sizes[k], "--validate", "--out", raster});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const image::ImageRGBA a = image::readExr(raster);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+      error[k] += std::abs(a.pixels[i].r - b.pixels[i].r) + std::abs(a.pixels[i].g - b.pixels[i].g) +
+                  std::abs(a.pixels[i].b - b.pixels[i].b);
+  }
+  EXPECT_LT(error[1], 0.8 * error[0]) << "32: " << error[0] << ", 2048: " << error[1];
 }
 
 // `solve` writes one row per solved vertex with the documented header, the same
