@@ -485,6 +485,17 @@ typedef enum SpecularSkipRule {
    * (or verticesChanged is set); shadows that nearer moving objects cast on
    * the distant ones are not followed. */
   SPECULAR_SKIP_DISTANT_BY_ENVMAP = 1u << 6,
+  /* With severalReflections, each patch of a split mesh reflector but the
+   * largest is solved and drawn only for the instances it can show: the
+   * patch is cut into pieces, each bounded by a sphere holding its points and
+   * a cone holding its normals (the mesh's area-weighted vertex normals and
+   * facet normals, 3 degrees to spare: the mesh's own normals must lie that
+   * close to them), and an instance whose bounding sphere
+   * (SpecularMeshDesc::boundsCenter and boundsRadius; one without is kept)
+   * lies outside every piece's cone of mirror directions from the eye is
+   * neither solved nor drawn in that patch. A patch none of whose pieces can
+   * face the eye is not solved at all. */
+  SPECULAR_SKIP_PATCH_UNREACHABLE = 1u << 7,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 
@@ -772,7 +783,9 @@ typedef struct SpecularFrameStats {
   SpecularStructType sType; /* SPECULAR_STRUCT_TYPE_FRAME_STATS */
   uint32_t structSize;
   uint32_t reflectorsOnScreen; /* reflectors whose bounds met the view, solved and drawn */
-  uint32_t solvedVertices;     /* world vertices solved (all reflectors) */
+  uint32_t solvedVertices;     /* world vertices solved, summed over all reflectors
+                                * (each patch of a split one and each second image
+                                * of a concave one counted again) */
 
   /* Fields added in version 0.2 (written only when structSize holds them):
    * the context's device memory after this frame. */

@@ -17,6 +17,7 @@ add_library(specular_reflections
   host_instance.cpp
   own_shadows.cpp
   patch_pass.cpp
+  patch_reach.cpp
   reflector_patches.cpp
   requirements.cpp
   second_images.cpp

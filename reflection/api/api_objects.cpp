@@ -146,8 +146,10 @@ void buildShape(SpecularContext_T& c, const SpecularReflectorShapeDesc& d,
   // Several reflections per vertex (reflector_patches.h): a mirror seen
   // from outside, split where it is not convex.
   if (c.desc.severalReflections && side == MirrorSide::Outside) {
-    const PatchSplit split = splitIntoPatches(d.cpuPositions, d.mesh->desc.vertexCount, d.cpuIndices,
-                                              d.mesh->desc.indexCount, shape.boundsRadius);
+    PatchSplit split = splitIntoPatches(d.cpuPositions, d.mesh->desc.vertexCount, d.cpuIndices,
+                                        d.mesh->desc.indexCount, shape.boundsRadius);
+    split.pieces = patchPieces(d.cpuPositions, d.mesh->desc.vertexCount, d.cpuIndices, d.mesh->desc.indexCount,
+                               split, origin, faceSize);
     if (split.count > 1) shape.patches = createPatches(c, *d.mesh, d.cpuIndices, split);
   }
   recordCubeBuild(c, d.uploadCommandBuffer, *d.mesh, origin, faceSize, shape.boundsRadius, shape.cube,

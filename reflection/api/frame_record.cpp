@@ -498,7 +498,7 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
     SpecularFrameDesc desc{};  // fields beyond the host's structSize stay zero
     std::memcpy(&desc, frame, std::min<size_t>(frame->structSize, sizeof(desc)));
     FramePlan plan = planFrame(*context, desc);
-    addPatchReflectors(plan);
+    addPatchReflectors(*context, plan);
     beginSlot(*context, plan.slotIndex);
     bindFrame(*context, plan);
     bindDistant(*context, plan);
@@ -519,9 +519,11 @@ SpecularResult specularRecordFrame(SpecularContext context, VkCommandBuffer comm
       onScreen += x.onScreen ? 1 : 0;
       reused += x.onScreen && x.reuseSolution ? 1 : 0;
       warm += x.onScreen && (x.params.flags & SPEC_SOLVER_WARM_USE) != 0 ? 1 : 0;
+    }
+    // Every solve counts, the internal reflectors' (patches, second images) too.
+    for (const PlannedReflector& x : plan.reflectors)
       for (uint32_t i = 0; x.solvesNow() && i < plan.firstVertex.size(); ++i)
         if (x.solves[i]) solved += plan.vertexEnd(i) - plan.firstVertex[i];
-    }
     slot.recorded = true;
     if (stats) {
       stats->reflectorsOnScreen = onScreen;

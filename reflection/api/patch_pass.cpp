@@ -1,5 +1,7 @@
 #include "reflection/api/patch_pass.h"
 
+#include <algorithm>
+
 #include "engine/gpu/barriers.h"
 #include "engine/gpu/descriptors.h"
 #include "engine/gpu/pipeline.h"
@@ -150,9 +152,35 @@ bool mayFaceTheEye(const ReflectorPatches& patches, uint32_t k, const glm::vec3&
   return false;
 }
 
+// SPECULAR_SKIP_PATCH_UNREACHABLE (patch_reach.h): false when no piece of
+// patch k of x can face the eye; else the instances that none of its pieces
+// can reflect to the eye leave `solves`.
+bool cullUnreachable(const FramePlan& plan, const PlannedReflector& x, const ReflectorPatches& patches, uint32_t k,
+                     std::vector<uint8_t>& solves) {
+  if (k >= patches.pieces.size() || patches.pieces[k].empty()) return true;
+  const glm::vec3 eye(x.params.eye);
+  std::vector<const PatchPiece*> facing;
+  for (const PatchPiece& piece : patches.pieces[k])
+    if (pieceMayFaceEye(piece, eye)) facing.push_back(&piece);
+  if (facing.empty()) return false;
+  const SpecularFrameDesc& f = *plan.frame;
+  for (uint32_t i = 0; i < solves.size(); ++i) {
+    if (!solves[i]) continue;
+    const glm::vec4 world = worldBounds(*f.instances[i].mesh, plan.objectToWorld[i]);
+    if (!(world.w > 0.0f)) continue;
+    // The reflector's objectToWorld is a similarity of scale x.scale.
+    const glm::vec4 ball(glm::vec3(x.worldToLocal * glm::vec4(glm::vec3(world), 1.0f)), world.w / x.scale);
+    if (std::none_of(facing.begin(), facing.end(),
+                     [&](const PatchPiece* piece) { return pieceMayReflect(*piece, eye, ball); }))
+      solves[i] = 0;
+  }
+  return true;
+}
+
 }  // namespace
 
-void addPatchReflectors(FramePlan& plan) {
+void addPatchReflectors(const SpecularContext_T& c, FramePlan& plan) {
+  const bool cull = !(c.desc.disabledSkipRules & SPECULAR_SKIP_PATCH_UNREACHABLE);
   const uint32_t hostReflectors = uint32_t(plan.reflectors.size());
   for (uint32_t r = 0; r < hostReflectors; ++r) {
     PlannedReflector& x = plan.reflectors[r];
@@ -169,6 +197,7 @@ void addPatchReflectors(FramePlan& plan) {
     for (uint32_t k = patches->count; k-- > 0;) {
       if (k > 0 && !mayFaceTheEye(*patches, k, eye)) continue;
       PlannedReflector entry = plan.reflectors[r];
+      if (k > 0 && cull && !cullUnreachable(plan, entry, *patches, k, entry.solves)) continue;
       // With the outside-rect rule (cullTriangles), a later patch renders
       // and culls to its own rectangle, and one off screen is not planned.
       // Patch 0 keeps the reflector's: the others start from its answers and

@@ -29,8 +29,10 @@ struct FramePlan;
 struct PlannedReflector;
 
 // After planFrame: each split reflector on screen becomes its patch 0, and
-// its other patches are appended to plan.reflectors (after the host's).
-void addPatchReflectors(FramePlan& plan);
+// its other patches are appended to plan.reflectors (after the host's), with
+// SPECULAR_SKIP_PATCH_UNREACHABLE only those that may face the eye, each
+// solving only the instances it may show (patch_reach.h).
+void addPatchReflectors(const SpecularContext_T& context, FramePlan& plan);
 
 // After planTemporalReuse: the patches' sets (per planned reflector, null
 // for the unsplit).

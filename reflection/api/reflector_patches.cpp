@@ -28,11 +28,10 @@ uint32_t root(std::vector<uint32_t>& parent, uint32_t x) {
 
 }  // namespace
 
-PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const uint32_t* indices,
-                            uint32_t indexCount, float size) {
-  const uint32_t triangles = indexCount / 3;
+std::vector<glm::vec3> areaWeightedNormals(const float* positions, uint32_t vertexCount, const uint32_t* indices,
+                                           uint32_t indexCount) {
   std::vector<glm::vec3> normals(vertexCount, glm::vec3(0.0f));
-  for (uint32_t t = 0; t < triangles; ++t) {
+  for (uint32_t t = 0; t < indexCount / 3; ++t) {
     const uint32_t* i = indices + 3 * t;
     const glm::vec3 a = position(positions, i[0]), b = position(positions, i[1]), c = position(positions, i[2]);
     const glm::vec3 n = glm::cross(b - a, c - a);  // area-weighted
@@ -42,6 +41,13 @@ PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const 
     const float length = glm::length(n);
     n = length > 0.0f ? n / length : glm::vec3(0.0f);
   }
+  return normals;
+}
+
+PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const uint32_t* indices,
+                            uint32_t indexCount, float size) {
+  const uint32_t triangles = indexCount / 3;
+  const std::vector<glm::vec3> normals = areaWeightedNormals(positions, vertexCount, indices, indexCount);
   const float threshold = kConcaveCurvature / size;
   std::vector<uint8_t> concave(triangles, 0);
   for (uint32_t t = 0; t < triangles; ++t) {
@@ -151,6 +157,7 @@ std::shared_ptr<ReflectorPatches> createPatches(SpecularContext_T& c, const Spec
   patches->triangleCount = split.triangleCount;
   patches->lower = split.lower;
   patches->upper = split.upper;
+  patches->pieces = split.pieces;
   patches->cpuCandidates = split.candidates;
   const uint32_t triangles = uint32_t(split.order.size());
   const VkDeviceSize indexBytes = VkDeviceSize(triangles) * 3 * sizeof(uint32_t);

@@ -16,6 +16,7 @@
 #include "engine/gpu/buffer.h"
 #include "engine/gpu/image.h"
 #include "reflection/api/api_state.h"
+#include "reflection/api/patch_reach.h"
 
 namespace spec::reflection::api {
 
@@ -35,7 +36,15 @@ struct PatchSplit {
   std::vector<glm::vec3> lower, upper;
   // kPatchCandidates per patch: (P, patch) then (n, 0), object space.
   std::vector<glm::vec4> candidates;
+  // Per patch, what SPECULAR_SKIP_PATCH_UNREACHABLE tests (patch_reach.h):
+  // filled by patchPieces, empty for patch 0.
+  std::vector<std::vector<PatchPiece>> pieces;
 };
+
+// Per vertex of `positions` (float3 each), the unit sum of its triangles'
+// area-weighted normals (0 for a vertex of no triangle).
+std::vector<glm::vec3> areaWeightedNormals(const float* positions, uint32_t vertexCount, const uint32_t* indices,
+                                           uint32_t indexCount);
 
 // Classifies each triangle by the normal curvature along its edges, from
 // area-weighted vertex normals of `positions` (float3 per vertex): a triangle
@@ -59,6 +68,7 @@ struct ReflectorPatches {
   uint32_t count = 1;
   std::vector<uint32_t> firstTriangle, triangleCount;
   std::vector<glm::vec3> lower, upper;  // PatchSplit's
+  std::vector<std::vector<PatchPiece>> pieces;  // PatchSplit's
   // The mesh with its triangles in patch order (the host's streams, the
   // module's UINT32 index buffer): the mask of patch k draws its range.
   SpecularMesh_T sorted;

@@ -1,6 +1,9 @@
 // Not a test: SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT and
 // SPECULAR_SKIP_DISTANT_BY_ENVMAP on and off on the scaling scenes where they
-// have work to skip, and the goal there (exact / none).
+// have work to skip, and the goal there (exact / none); then
+// SPECULAR_SKIP_PATCH_UNREACHABLE on and off on the built-in scene with every
+// reflection (its teapot split into patches), against one reflection per
+// vertex.
 //   specular_skip_rules_timing [vertices=100000] [rounds=7] [size=512] [edges=refine|vertices]
 // (at a million vertices the edge pass's slots exceed lavapipe's 128 MiB
 // storage-buffer range: `vertices` there, the paper's edges)
@@ -21,6 +24,7 @@
 #include "engine/gpu/commands.h"
 #include "engine/gpu/context.h"
 #include "engine/image/compare.h"
+#include "engine/scene/builtin_scene.h"
 #include "samples/bench/bench_scenes.h"
 #include "samples/bench/split_frame.h"
 #include "samples/host/reflection_frame.h"
@@ -80,6 +84,40 @@ void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayo
   std::fflush(stdout);
 }
 
+// The built-in scene's teapot with every reflection (severalReflections),
+// SPECULAR_SKIP_PATCH_UNREACHABLE on and off, against one reflection per vertex.
+void measurePatches(const gpu::Context& ctx, VkCommandPool pool, int rounds, uint32_t size, SpecularEdges edges) {
+  const scene::Scene scene = scene::makeBuiltinScene();
+  std::vector<bench::GpuVariant> variants(3);
+  variants[0].name = "one reflection";
+  variants[1].name = "every reflection";
+  variants[2].name = "every reflection, patch unreachable off";
+  for (bench::GpuVariant& v : variants) {
+    v.options.width = v.options.height = size;
+    v.options.keepSolverResults = false;
+    v.options.edges = edges;
+    v.options.severalReflections = &v != &variants[0];
+  }
+  variants[2].options.disabledSkipRules = SPECULAR_SKIP_PATCH_UNREACHABLE;
+  bench::measureVariants(ctx, pool, scene, scene.cameras.at(0), rounds, variants);
+  const bench::GpuVariant& one = variants[0];
+  for (size_t k = 1; k < variants.size(); ++k) {
+    const bench::GpuVariant& v = variants[k];
+    std::printf("built-in scene, %s: frame %.1f ms (/ one reflection %.3f), solve %.1f, compact %.1f, reflected scene "
+                "%.1f ms\n",
+                v.name.c_str(), medianOf(v, "wall"), medianOf(v, "wall") / medianOf(one, "wall"),
+                medianOf(v, "pass module solve"), medianOf(v, "pass module compact"),
+                medianOf(v, "pass module reflected scene"));
+  }
+  const image::CompareResult diff = image::compareImages(variants[1].first.image, variants[2].first.image);
+  std::printf("  patch unreachable off: frame saving %.3f, solve saving %.3f | on vs off: mean %.2g, max %.3g, %llu px "
+              "over 2/255\n",
+              1.0 - medianOf(variants[1], "wall") / medianOf(variants[2], "wall"),
+              1.0 - medianOf(variants[1], "pass module solve") / medianOf(variants[2], "pass module solve"),
+              diff.meanAbsError, diff.maxError, (unsigned long long)diff.pixelsOverThreshold);
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,6 +136,7 @@ int main(int argc, char** argv) {
     for (bench::CloudLayout layout :
          {bench::CloudLayout::OffScreenReflections, bench::CloudLayout::Distant, bench::CloudLayout::Around})
       measureLayout(ctx, pool, layout, uint64_t(vertices), rounds, uint32_t(size), edges);
+    measurePatches(ctx, pool, rounds, uint32_t(size), edges);
     vkDestroyCommandPool(ctx.device, pool, nullptr);
     gpu::destroyContext(ctx);
   } catch (const std::exception& error) {

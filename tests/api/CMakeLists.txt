@@ -8,6 +8,7 @@ specular_add_test(specular_api_tests
     api_memory_test.cpp
     api_mesh_reflector_test.cpp
     api_own_shadows_test.cpp
+    api_patch_culling_test.cpp
     composite_test.cpp
     api_pass_recorded_test.cpp
     api_requirements_test.cpp
