@@ -46,20 +46,13 @@ void keepWarmStart(SolverParams p, inout SolverResult result) {
 // point can lie on a branch of reflections that has just ended (two of a
 // vertex's reflections meeting and vanishing as the eye moves), where the
 // iteration stalls (max_iterations) or ends on the back (no_reflection), and
-// the vertex came back converged on the next frame's arc start. With
-// SPEC_SOLVER_WARM_FALLBACK_KEPT the result started from stands in for the
-// arc start's.
+// the vertex came back converged on the next frame's arc start.
 SolverResult solveVertexWarm(SolverParams p, SolverResult previous, vec4 vertex) {
   vec3 warm = warmStartDirection(p, previous, vertex);
   SolverResult result = solveVertexFrom(p, vertex.xyz, warm);
   if (result.status != SPEC_SOLVER_CONVERGED && dot(warm, warm) > 0.0f) {
     uint spent = result.iterations;
-    if ((p.flags & SPEC_SOLVER_WARM_FALLBACK_KEPT) == 0u) {
-      result = solveVertexFrom(p, vertex.xyz, vec3(0.0f));
-    } else if (previous.pointLength.w >= 0.0f) {
-      result = previous;
-      result.status = SPEC_SOLVER_CONVERGED;
-    }
+    result = solveVertexFrom(p, vertex.xyz, vec3(0.0f));
     result.iterations += spent;
   }
   keepWarmStart(p, result);

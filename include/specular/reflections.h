@@ -496,11 +496,6 @@ typedef enum SpecularSkipRule {
    * neither solved nor drawn in that patch. A patch none of whose pieces can
    * face the eye is not solved at all. */
   SPECULAR_SKIP_PATCH_UNREACHABLE = 1u << 7,
-  /* With severalReflections, a vertex whose solve on a split mesh
-   * reflector's patch, started on the patch, does not converge is not solved
-   * again from the usual start (that answer is the largest patch's, which the
-   * patch's start has read already, and is taken from there). */
-  SPECULAR_SKIP_PATCH_ARC_AGAIN = 1u << 8,
   SPECULAR_SKIP_RULE_MAX_ENUM = 0x7fffffff
 } SpecularSkipRule;
 

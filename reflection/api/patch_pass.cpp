@@ -260,13 +260,8 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   // arc start can still end on theirs.
   if (!recordPass(cmd, c, plan, sets, runs, 2, true)) return;
   barrier();
-  // The start passes' directions are warm starts. One that does not
-  // converge is solved again from the arc start, or with
-  // SPECULAR_SKIP_PATCH_ARC_AGAIN falls back on that answer, patch 0's first,
-  // which the starts put in the result where the filter would keep it.
-  const bool again = c.desc.disabledSkipRules & SPECULAR_SKIP_PATCH_ARC_AGAIN;
-  solveWhere([](const PlannedReflector& x) { return x.patch >= 1; },
-             SPEC_SOLVER_WARM_USE | (again ? 0u : SPEC_SOLVER_WARM_FALLBACK_KEPT));
+  // The start passes' directions are warm starts.
+  solveWhere([](const PlannedReflector& x) { return x.patch >= 1; }, SPEC_SOLVER_WARM_USE);
   barrier();
   if (later) {
     recordPass(cmd, c, plan, sets, runs, 1, false);

@@ -9,9 +9,7 @@
 // candidate within 25 degrees is skipped). Patch 0 is solved again with the
 // others: its answer kept where it converged on patch 0, else from patch 0's
 // candidates (the arc start can end on another patch's reflection while the
-// vertex also reflects on patch 0). Each is solved from there (where that
-// does not converge, with SPECULAR_SKIP_PATCH_ARC_AGAIN, patch 0's first
-// answer stands in for a solve from the arc start), and a pass
+// vertex also reflects on patch 0). Each is solved from there, and a pass
 // turns an answer outside its patch (by the patch cube, one texel of slack),
 // or one that ran out of iterations (at a crease), into no reflection. The
 // mask of a patch draws only its triangles (with an id mask, where no other

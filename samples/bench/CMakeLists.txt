@@ -29,7 +29,6 @@ target_include_directories(specular_api_timing PRIVATE ${PROJECT_SOURCE_DIR})
 # build/bin/specular_skip_rules_timing: SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT
 # and SPECULAR_SKIP_DISTANT_BY_ENVMAP on and off, and exact / none, on the
 # scaling scenes where they have work to skip; SPECULAR_SKIP_PATCH_UNREACHABLE
-# and SPECULAR_SKIP_PATCH_ARC_AGAIN on and off on the built-in scene with
-# every reflection.
+# on and off on the built-in scene with every reflection.
 add_executable(specular_skip_rules_timing skip_rules_timing.cpp)
 target_link_libraries(specular_skip_rules_timing PRIVATE specular_bench_suite)

@@ -1,9 +1,9 @@
 // Not a test: SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT and
 // SPECULAR_SKIP_DISTANT_BY_ENVMAP on and off on the scaling scenes where they
 // have work to skip, and the goal there (exact / none); then
-// SPECULAR_SKIP_PATCH_UNREACHABLE and SPECULAR_SKIP_PATCH_ARC_AGAIN on and off
-// on the built-in scene with every reflection (its teapot split into
-// patches), against one reflection per vertex.
+// SPECULAR_SKIP_PATCH_UNREACHABLE on and off on the built-in scene with every
+// reflection (its teapot split into patches), against one reflection per
+// vertex.
 //   specular_skip_rules_timing [vertices=100000] [rounds=7] [size=512] [edges=refine|vertices]
 // (at a million vertices the edge pass's slots exceed lavapipe's 128 MiB
 // storage-buffer range: `vertices` there, the paper's edges)
@@ -85,25 +85,20 @@ void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayo
 }
 
 // The built-in scene's teapot with every reflection (severalReflections),
-// the rules of its patches on and off, against one reflection per vertex.
-constexpr Rule kPatchRules[] = {{"patch unreachable", SPECULAR_SKIP_PATCH_UNREACHABLE},
-                                {"patch arc again", SPECULAR_SKIP_PATCH_ARC_AGAIN}};
-
+// SPECULAR_SKIP_PATCH_UNREACHABLE on and off, against one reflection per vertex.
 void measurePatches(const gpu::Context& ctx, VkCommandPool pool, int rounds, uint32_t size, SpecularEdges edges) {
   const scene::Scene scene = scene::makeBuiltinScene();
-  std::vector<bench::GpuVariant> variants(2 + std::size(kPatchRules));
+  std::vector<bench::GpuVariant> variants(3);
   variants[0].name = "one reflection";
   variants[1].name = "every reflection";
+  variants[2].name = "every reflection, patch unreachable off";
   for (bench::GpuVariant& v : variants) {
     v.options.width = v.options.height = size;
     v.options.keepSolverResults = false;
     v.options.edges = edges;
     v.options.severalReflections = &v != &variants[0];
   }
-  for (size_t k = 0; k < std::size(kPatchRules); ++k) {
-    variants[2 + k].name = std::string("every reflection, ") + kPatchRules[k].name + " off";
-    variants[2 + k].options.disabledSkipRules = kPatchRules[k].bit;
-  }
+  variants[2].options.disabledSkipRules = SPECULAR_SKIP_PATCH_UNREACHABLE;
   bench::measureVariants(ctx, pool, scene, scene.cameras.at(0), rounds, variants);
   const bench::GpuVariant& one = variants[0];
   for (size_t k = 1; k < variants.size(); ++k) {
@@ -114,16 +109,12 @@ void measurePatches(const gpu::Context& ctx, VkCommandPool pool, int rounds, uin
                 medianOf(v, "pass module solve"), medianOf(v, "pass module compact"),
                 medianOf(v, "pass module reflected scene"));
   }
-  const bench::GpuVariant& all = variants[1];
-  for (size_t k = 0; k < std::size(kPatchRules); ++k) {
-    const bench::GpuVariant& off = variants[2 + k];
-    const image::CompareResult diff = image::compareImages(all.first.image, off.first.image);
-    std::printf("  %s off: frame saving %.3f, solve saving %.3f | on vs off: mean %.2g, max %.3g, %llu px over "
-                "2/255\n",
-                kPatchRules[k].name, 1.0 - medianOf(all, "wall") / medianOf(off, "wall"),
-                1.0 - medianOf(all, "pass module solve") / medianOf(off, "pass module solve"), diff.meanAbsError,
-                diff.maxError, (unsigned long long)diff.pixelsOverThreshold);
-  }
+  const image::CompareResult diff = image::compareImages(variants[1].first.image, variants[2].first.image);
+  std::printf("  patch unreachable off: frame saving %.3f, solve saving %.3f | on vs off: mean %.2g, max %.3g, %llu px "
+              "over 2/255\n",
+              1.0 - medianOf(variants[1], "wall") / medianOf(variants[2], "wall"),
+              1.0 - medianOf(variants[1], "pass module solve") / medianOf(variants[2], "pass module solve"),
+              diff.meanAbsError, diff.maxError, (unsigned long long)diff.pixelsOverThreshold);
   std::fflush(stdout);
 }
 

@@ -4,12 +4,10 @@
 // reflector's own space, one invocation per vertex of a solved range:
 // mode 0 (the patches after the first, after patch 0's solve) writes the
 // start of the patch's solve as a warm start (status converged, its direction
-// in reserved0/1, the vertex's motion 0) and the answer that a start which
-// does not converge falls back on, or skips a vertex that cannot reflect
-// there; mode 2
-// (patch 0, after mode 0) writes patch 0's second start; mode 1 turns an
-// answer whose point is not on the patch, one that ran out of iterations, and
-// a skipped vertex, into no reflection.
+// in reserved0/1, the vertex's motion 0), or skips a vertex that cannot
+// reflect there; mode 2 (patch 0, after mode 0) writes patch 0's second
+// start; mode 1 turns an answer whose point is not on the patch, one that ran
+// out of iterations, and a skipped vertex, into no reflection.
 layout(local_size_x = 64) in;
 
 // The solver's header for its types and octahedral map (nothing here samples r).
@@ -63,10 +61,6 @@ void startFrom(uint i, vec3 d) {
 // coordinate away at once (invalid input); its x waits in w for the filter
 // to put back.
 void skip(uint i, vec3 v) { local[i] = vec4(uintBitsToFloat(0x7fc00000u), v.yz, v.x); }
-
-// A failed warm start of vertex i falls back on no answer
-// (SPEC_SOLVER_WARM_FALLBACK_KEPT: |PV| negative).
-void noFallback(uint i) { results[i].pointLength = vec4(0.0, 0.0, 0.0, -1.0); }
 
 // The patch's candidates, read once per workgroup (one per invocation: as
 // many as the workgroup's size): each with the way to the eye, which is the
@@ -140,39 +134,23 @@ void main() {
   }
   vec3 v = local[i].xyz;
   if (push.mode == 2u) {
-    // Patch 0 again: its answer kept where it converged on the patch (the
-    // start, and the fallback: the result holds it), else a start from the
-    // patch's candidates (the arc start can end on another patch's
-    // reflection while the vertex also reflects on this one) with no
-    // fallback (the filter would drop that answer).
+    // Patch 0 again: its answer kept where it converged on the patch, else
+    // a start from the patch's candidates (the arc start can end on another
+    // patch's reflection while the vertex also reflects on this one).
     SolverResult r = results[i];
     vec3 fromO = r.pointLength.xyz - o;
     if (r.status == SPEC_SOLVER_CONVERGED && dot(fromO, fromO) > 0.0 &&
-        (patchesNear(normalize(fromO), 1) & bit) != 0u) {
+        (patchesNear(normalize(fromO), 1) & bit) != 0u)
       startFrom(i, normalize(fromO));
-    } else if (r.status == SPEC_SOLVER_INSIDE) {
-      skip(i, v);  // no reflection anywhere
-    } else if (r.status != SPEC_SOLVER_INVALID_INPUT) {
-      noFallback(i);
-      startFromCandidates(i, v);
-    }
+    else if (r.status == SPEC_SOLVER_INSIDE) skip(i, v);  // no reflection anywhere
+    else if (r.status != SPEC_SOLVER_INVALID_INPUT) startFromCandidates(i, v);
     return;
   }
-  // Patch 0's answer (from the solver's arc start) where it lies on this
-  // patch, the start. It is also the fallback of a start that does not
-  // converge where the filter would keep it, converged on the patch
-  // (SPEC_SOLVER_WARM_FALLBACK_KEPT: the arc start's answer, not solved again).
+  // Patch 0's answer (from the solver's arc start) where it lies on this patch.
   SolverResult first = firstPatch[i];
   vec3 firstFromO = first.pointLength.xyz - o;
-  bool on = dot(firstFromO, firstFromO) > 0.0;
-  if (first.status == SPEC_SOLVER_CONVERGED && on && (patchesNear(normalize(firstFromO), 1) & bit) != 0u) {
-    results[i].pointLength = first.pointLength;
-    results[i].iterations = first.iterations;
-  } else {
-    noFallback(i);
-  }
-  if ((first.status == SPEC_SOLVER_CONVERGED || first.status == SPEC_SOLVER_MAX_ITERATIONS) && on &&
-      (patchesNear(normalize(firstFromO), 0) & bit) != 0u)
+  if ((first.status == SPEC_SOLVER_CONVERGED || first.status == SPEC_SOLVER_MAX_ITERATIONS) &&
+      dot(firstFromO, firstFromO) > 0.0 && (patchesNear(normalize(firstFromO), 0) & bit) != 0u)
     startFrom(i, normalize(firstFromO));
   else
     startFromCandidates(i, v);

@@ -65,13 +65,6 @@ struct SolverParams {
 // The dispatch solves each vertex's second reflection: its result holds the
 // first (solveVertex's) before and the second after (solver_pass.h).
 #define SPEC_SOLVER_SECOND_IMAGE 16u
-// With SPEC_SOLVER_WARM_USE: a warm-started solve that does not converge
-// returns the result it started from (its answer, status converged; none
-// where its |PV|, pointLength.w, is negative) instead of solving again from
-// the arc start (the patch solves of several reflections,
-// reflection/api/patch_pass.h: their arc start's answer is patch 0's first,
-// which their starts have put there).
-#define SPEC_SOLVER_WARM_FALLBACK_KEPT 32u
 // Warm start only when the vertex (and, checked by the host, the eye) moved
 // less than this fraction of its distance from O since the kept answer.
 #define SPEC_SOLVER_WARM_MAX_MOTION 0.05f

@@ -1,14 +1,10 @@
-// The skipping rules of several reflections per vertex. With
-// SPECULAR_SKIP_PATCH_UNREACHABLE (reflection/api/patch_reach.h) a later
+// SPECULAR_SKIP_PATCH_UNREACHABLE (reflection/api/patch_reach.h): a later
 // patch of a split reflector solves only the instances some piece of it can
 // reflect to the eye. The test is conservative: every exact reflection, on a
 // random piece or on a point of the teapot's patches, passes it; it culls
 // what lies behind a flat patch's mirror directions and a patch that faces
 // away; and the built-in scene with every reflection renders the same
 // picture with the rule on and off while solving fewer vertices with it.
-// With SPECULAR_SKIP_PATCH_ARC_AGAIN a patch's solve that does not converge
-// is not solved again from the arc start (patch 0's first answer stands in):
-// the same picture.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -219,21 +215,6 @@ TEST_F(ApiPatchCullingTest, TheBuiltInSceneLooksTheSameAndSolvesFewerVertices) {
     // they can show, patch 0's over all).
     EXPECT_LT(double(on.stats.solvedVertices), 0.95 * double(off.stats.solvedVertices));
   }
-}
-
-// A patch's solve that does not converge falls back on patch 0's first
-// answer instead of solving again from the arc start: the same picture.
-TEST_F(ApiPatchCullingTest, APatchSolveThatDoesNotConvergeAndTheArcStartAgainLookTheSame) {
-  const scene::Scene builtin = scene::makeBuiltinScene();
-  scene::Camera camera = builtin.cameras.front();
-  camera.yfovDegrees = 15.0f;
-  const Run on = render(builtin, camera, 0);
-  const Run off = render(builtin, camera, SPECULAR_SKIP_PATCH_ARC_AGAIN);
-  const image::CompareResult diff = image::compareImages(on.frame.image, off.frame.image);
-  std::printf("arc start again skipped vs solved: mean %.2g, max %.3g, %llu px over 2/255\n", diff.meanAbsError,
-              diff.maxError, static_cast<unsigned long long>(diff.pixelsOverThreshold));
-  EXPECT_LE(diff.pixelsOverThreshold, 150u);  // the atomics' order, as above
-  EXPECT_LT(diff.meanAbsError, 2e-3);
 }
 
 }  // namespace
