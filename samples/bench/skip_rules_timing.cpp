@@ -41,18 +41,24 @@ struct Rule {
 constexpr Rule kRules[] = {{"outside reflector rect", SPECULAR_SKIP_OUTSIDE_REFLECTOR_RECT},
                            {"distant by environment map", SPECULAR_SKIP_DISTANT_BY_ENVMAP}};
 
-void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayout layout, uint64_t vertices,
-                   int rounds, uint32_t size, SpecularEdges edges) {
-  const scene::Scene scene = bench::makeScalingScene(vertices, layout);
-  const scene::Camera& camera = scene.cameras.at(0);
-  std::vector<bench::GpuVariant> variants(2 + std::size(kRules));
-  variants[0].name = "none";
-  variants[1].name = "exact";
+// `count` variants rendering size x size with `edges`, no results kept.
+std::vector<bench::GpuVariant> variantsOf(size_t count, uint32_t size, SpecularEdges edges) {
+  std::vector<bench::GpuVariant> variants(count);
   for (bench::GpuVariant& v : variants) {
     v.options.width = v.options.height = size;
     v.options.keepSolverResults = false;
     v.options.edges = edges;
   }
+  return variants;
+}
+
+void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayout layout, uint64_t vertices,
+                   int rounds, uint32_t size, SpecularEdges edges) {
+  const scene::Scene scene = bench::makeScalingScene(vertices, layout);
+  const scene::Camera& camera = scene.cameras.at(0);
+  std::vector<bench::GpuVariant> variants = variantsOf(2 + std::size(kRules), size, edges);
+  variants[0].name = "none";
+  variants[1].name = "exact";
   variants[0].options.method = reflection::ReflectionMethod::None;
   for (size_t k = 0; k < std::size(kRules); ++k) {
     variants[2 + k].name = kRules[k].name;
@@ -88,16 +94,11 @@ void measureLayout(const gpu::Context& ctx, VkCommandPool pool, bench::CloudLayo
 // SPECULAR_SKIP_PATCH_UNREACHABLE on and off, against one reflection per vertex.
 void measurePatches(const gpu::Context& ctx, VkCommandPool pool, int rounds, uint32_t size, SpecularEdges edges) {
   const scene::Scene scene = scene::makeBuiltinScene();
-  std::vector<bench::GpuVariant> variants(3);
+  std::vector<bench::GpuVariant> variants = variantsOf(3, size, edges);
   variants[0].name = "one reflection";
   variants[1].name = "every reflection";
   variants[2].name = "every reflection, patch unreachable off";
-  for (bench::GpuVariant& v : variants) {
-    v.options.width = v.options.height = size;
-    v.options.keepSolverResults = false;
-    v.options.edges = edges;
-    v.options.severalReflections = &v != &variants[0];
-  }
+  variants[1].options.severalReflections = variants[2].options.severalReflections = true;
   variants[2].options.disabledSkipRules = SPECULAR_SKIP_PATCH_UNREACHABLE;
   bench::measureVariants(ctx, pool, scene, scene.cameras.at(0), rounds, variants);
   const bench::GpuVariant& one = variants[0];
