@@ -61,7 +61,6 @@ struct Piece {
 const uint kKnown = 0x100u;
 const uint kStack = 8u;
 const uint kMaxPieces = 96u;  // pieces handled per source triangle, a bound on the work
-const uint kMaxIterations = 8u;  // per solve of the pass
 
 // The direction about O of a corner's reflection, in the solve's space.
 vec3 reflectionDirection(Corner c) {
@@ -77,9 +76,8 @@ vec3 reflectionDirection(Corner c) {
 Corner solvedFrom(vec3 x, vec3 barycentric, vec3 start) {
   SolverParams p = edge.solver;
   p.kinds.xyz = uvec3(SPEC_SOLVER_ROBUST, kReflectorKind, kMirrorSide);
-  // Warm, a solve converges in a few steps (Newton); one that needs more
-  // probes beyond the contour, where it would spend every step to fail.
-  p.kinds.w = min(p.kinds.w, kMaxIterations);
+  // Warm, a solve converges in a few steps (edge.maxIterations, edge_pass.cpp).
+  p.kinds.w = min(p.kinds.w, edge.maxIterations);
   vec3 origin = vec3(p.origin);
   p.eye = vec4(vec3(p.eye) - origin, p.eye.w);
   p.origin = vec4(vec3(0.0), p.origin.w);
@@ -154,20 +152,40 @@ bool splitEdge(Corner a, Corner b, uint depth, out Corner m) {
 // Where the reflection ends on the edge from `inside` (reflects) to `outside`
 // (does not): the last point found to reflect, each probe solved warm from
 // the last that reflected (the same steps from both triangles beside the edge).
+// Where the last probe that failed ran out of iterations and edge.cutReach
+// > 0 (a later patch of a split reflector), the cut is carried on past it,
+// cutReach times the last bisection interval further along the edge (at
+// most to `outside`), its reflection extrapolated along the line through
+// the last two probes that reflected: near a crease the solves stop
+// converging well before the patch's border, and the cut left a gap of
+// unreflected pixels along it (on the built-in teapot, jagged black lines
+// across the lid's dome); carried past, it covers them, and what lies
+// beyond the border is the neighbour's pixels, where the patch's mask lets
+// nothing be drawn.
 Corner boundary(Corner inside, Corner outside) {
-  Corner best = inside;
-  float lo = 0.0, hi = 1.0;
+  Corner best = inside, before = inside;
+  float lo = 0.0, hi = 1.0, beforeT = 0.0;
+  uint failed = outside.status;
   [[dont_unroll]] for (uint i = 0u; i < edge.bisections; ++i) {
     float t = 0.5 * (lo + hi);
     Corner c = solvedFrom(inside.x + t * (outside.x - inside.x),
                           inside.barycentric + t * (outside.barycentric - inside.barycentric),
                           reflectionDirection(best));
     if (reflects(c.status)) {
+      before = best;
+      beforeT = lo;
       lo = t;
       best = c;
     } else {
       hi = t;
+      failed = c.status;
     }
+  }
+  if (edge.cutReach > 0.0 && lo > beforeT && failed == SPEC_SOLVER_MAX_ITERATIONS) {
+    float to = min(lo + edge.cutReach * (hi - lo), 1.0);
+    best.pointLength += (to - lo) / (lo - beforeT) * (best.pointLength - before.pointLength);
+    best.x = inside.x + to * (outside.x - inside.x);
+    best.barycentric = inside.barycentric + to * (outside.barycentric - inside.barycentric);
   }
   return best;
 }
@@ -310,7 +328,9 @@ void clip(Piece t) {
 // of its ends' answers where that direction meets the patch within 2 texels
 // (else left unsolved, no reflection: on the built-in scene at 512x512 the
 // same picture, and the edge pass of every reflection at 303 against 348 ms,
-// specular_passes_timing's medians on lavapipe);
+// specular_passes_timing's medians on lavapipe; probing a grid of points
+// inside the triangle too, or solving from the nearest direction on the
+// patch within 8 texels, changed nothing measurable there);
 // where one reflects on the patch, the triangle is split at the midpoints
 // into four pieces, which clip cuts round them.
 bool probeCrossings(Piece t) {

@@ -34,9 +34,11 @@ struct HostEdgeParams {
   uint patchBit;         // a later patch of a split reflector (host_edges_patch.comp): 1 << the
                          // patch; its triangles with every vertex reflecting off the patch,
                          // over its rectangle, are probed at their edges' midpoints; else 0
-  uint unused0;
+  float cutReach;        // a cut where the solves ran out of iterations is carried on this many
+                         // last bisection intervals past the last probe that reflects
+                         // (host_edges.glsl's boundary); 0: not carried
+  uint maxIterations;    // per solve of the pass
   uint unused1;
-  uint unused2;
 };
 
 // One vertex of an extra reflected triangle (32 bytes): a point of the source
