@@ -156,12 +156,13 @@ bool splitEdge(Corner a, Corner b, uint depth, out Corner m) {
 // > 0 (a later patch of a split reflector), the cut is carried on past it,
 // cutReach times the last bisection interval further along the edge (at
 // most to `outside`), its reflection extrapolated along the line through
-// the last two probes that reflected: near a crease the solves stop
-// converging well before the patch's border, and the cut left a gap of
-// unreflected pixels along it (on the built-in teapot, jagged black lines
-// across the lid's dome); carried past, it covers them, and what lies
-// beyond the border is the neighbour's pixels, where the patch's mask lets
-// nothing be drawn.
+// the last two probes that reflected: a later patch's solves can stop
+// converging well before its reflection ends, and the cuts left gaps of
+// unreflected pixels (on the built-in teapot, jagged black lines across the
+// lid's dome, most of them away from its border: carried on only within 4
+// texels of another patch in the patch cube, the gain was lost); carried
+// past, the pieces cover them, and what lands off the patch is trimmed by
+// the patch's mask.
 Corner boundary(Corner inside, Corner outside) {
   Corner best = inside, before = inside;
   float lo = 0.0, hi = 1.0, beforeT = 0.0;

@@ -116,9 +116,9 @@ TEST_F(ApiCreaseTest, EveryReflectionLeavesFewHolesBesideTheCreases) {
   // last probe that reflects where its solves ran out of iterations and
   // patch 0's edge pass solving to 24 iterations, not 8 (483, 0.0190 and
   // 0.0453 with neither; 0.0293 over the shoulder at 8 iterations; the base
-  // a little worse: the foot's thin patches' cuts carried onto their own
-  // pixels). The numbers vary by about 0.5% from run to run (the order of
-  // the edge pass's extra triangles is its atomics').
+  // a little worse with the cuts carried on). The numbers vary by about 0.5%
+  // from run to run (the order of the edge pass's extra triangles is its
+  // atomics').
   EXPECT_LT(e[1].holes, 445u);
   EXPECT_LT(e[1].mean, 0.0187);
   EXPECT_LT(e[1].shoulder, 0.0280);
