@@ -42,24 +42,12 @@ constexpr uint32_t kBisections = 6;
 // and 3334 triangles and refine 625, 617 and 488 of them, at mean FLIP
 // 0.0850, 0.0850 and 0.0854 over the teapot: the pass's cost follows the list.
 constexpr float kMinChordInRefinePixels = 16.0f;
-// Iterations per solve of the pass: warm, a solve converges in a few steps
-// (Newton); one that needs more probes beyond the contour, where it would
-// spend every step to fail.
-constexpr uint32_t kMaxIterations = 8;
-// A split reflector's patch 0 (the teapot's body): on its shoulder under
-// the lid's ring its probes converge more slowly, and cut off at 8
-// iterations they left holes there. On the built-in scene at 512x512
-// (lavapipe, 2026-12-15), every reflection, mean FLIP over the teapot's
-// body with the later patches' cuts carried on (kPatchCutReach): 0.0512 at
-// 8 iterations, 0.0499 at 24 (0.0500 with the later patches' at 24 too);
-// 0.0765 and 0.0706 over the rows of the shoulder.
-constexpr uint32_t kSplitBodyIterations = 24;
 // How far a later patch's cut where its solves ran out of iterations is
 // carried past its last probe that reflects, in last bisection intervals
 // (host_edges.glsl's boundary). On the built-in scene at 512x512 (lavapipe,
-// 2026-12-15), every reflection, patch 0 at 8 iterations, mean FLIP over the
-// teapot's body (means of 3 renders; one render varies by up to 0.001, the
-// order of the extra triangles being the atomics'): 0.0554 not carried,
+// 2026-12-15), every reflection, mean FLIP over the teapot's body (means of
+// 3 renders; one render varies by up to 0.001, the order of the extra
+// triangles being the atomics'): 0.0554 not carried,
 // 0.0532 at 4, 0.0521 at 6, 0.0512 at 8, 0.0518 at 12, one render 0.0530 at
 // 16 (the top of the body, where the lid, its ring and neck meet it, fills
 // in: 0.141 -> 0.098 mean over its rows at 8, while farther the rows below
@@ -221,7 +209,6 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     params.screenRect = rectCorners(x.screenRect);
     params.patchBit = laterPatch(x) ? 1u << (x.patch - 1) : 0u;
     params.cutReach = laterPatch(x) ? kPatchCutReach : 0.0f;
-    params.maxIterations = x.patch == 1 ? kSplitBodyIterations : kMaxIterations;
     std::memcpy(buffers.edgeParams.mapped, &params, sizeof(params));
 
     EdgeSets& s = sets[r];

@@ -61,6 +61,7 @@ struct Piece {
 const uint kKnown = 0x100u;
 const uint kStack = 8u;
 const uint kMaxPieces = 96u;  // pieces handled per source triangle, a bound on the work
+const uint kMaxIterations = 8u;  // per solve of the pass
 
 // The direction about O of a corner's reflection, in the solve's space.
 vec3 reflectionDirection(Corner c) {
@@ -76,8 +77,9 @@ vec3 reflectionDirection(Corner c) {
 Corner solvedFrom(vec3 x, vec3 barycentric, vec3 start) {
   SolverParams p = edge.solver;
   p.kinds.xyz = uvec3(SPEC_SOLVER_ROBUST, kReflectorKind, kMirrorSide);
-  // Warm, a solve converges in a few steps (edge.maxIterations, edge_pass.cpp).
-  p.kinds.w = min(p.kinds.w, edge.maxIterations);
+  // Warm, a solve converges in a few steps (Newton); one that needs more
+  // probes beyond the contour, where it would spend every step to fail.
+  p.kinds.w = min(p.kinds.w, kMaxIterations);
   vec3 origin = vec3(p.origin);
   p.eye = vec4(vec3(p.eye) - origin, p.eye.w);
   p.origin = vec4(vec3(0.0), p.origin.w);

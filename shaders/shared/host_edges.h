@@ -37,8 +37,8 @@ struct HostEdgeParams {
   float cutReach;        // a cut where the solves ran out of iterations is carried on this many
                          // last bisection intervals past the last probe that reflects
                          // (host_edges.glsl's boundary); 0: not carried
-  uint maxIterations;    // per solve of the pass
   uint unused1;
+  uint unused2;
 };
 
 // One vertex of an extra reflected triangle (32 bytes): a point of the source

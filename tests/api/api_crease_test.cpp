@@ -5,13 +5,12 @@
 // curvature class, bordered by the creases) such an answer ends the patch's
 // reflection, so the edge pass cuts its triangles there instead of dropping
 // them; patch 0 (the body) is solved again from its own candidates where
-// its arc start ended on another patch, and its edge pass solves to more
-// iterations; and a later patch's edge pass keeps its refined edges off its
-// neighbours' reflections, probes the triangles whose vertices all reflect
-// off a thin patch and carries its cuts on past the last probe that
-// reflects where its solves ran out of iterations. Fewer holes (black
-// where the reference shows the room) open beside the creases, and the
-// foot's crease is drawn closer to the reference.
+// its arc start ended on another patch; and a later patch's edge pass keeps
+// its refined edges off its neighbours' reflections, probes the triangles
+// whose vertices all reflect off a thin patch and carries its cuts on past
+// the last probe that reflects where its solves ran out of iterations.
+// Fewer holes (black where the reference shows the room) open beside the
+// creases, and the foot's crease is drawn closer to the reference.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -43,20 +42,18 @@ float brightest(const image::ImageRGBA& image, size_t pixel) {
   return std::max({p.r, p.g, p.b});
 }
 
-// The pixels of `mask` in the band of its rows from fraction from / 8 to
-// to / 8 of the way down from its highest row to its lowest.
-image::Mask rowsOf(const image::Mask& mask, uint32_t from, uint32_t to) {
+// The pixels of `mask` in the lowest quarter of its rows (the teapot's base
+// and the foot's crease).
+image::Mask lowestQuarter(const image::Mask& mask) {
   uint32_t top = mask.height, bottom = 0;
   for (uint32_t y = 0; y < mask.height; ++y)
     for (uint32_t x = 0; x < mask.width; ++x)
       if (mask.values[size_t(y) * mask.width + x]) top = std::min(top, y), bottom = std::max(bottom, y);
-  image::Mask rows = mask;
-  const uint32_t first = bottom - (bottom - top) * (8 - from) / 8;
-  const uint32_t end = to == 8 ? mask.height : top + (bottom - top) * to / 8;
-  for (uint32_t y = 0; y < mask.height; ++y)
-    if (y < first || y >= end)
-      for (uint32_t x = 0; x < mask.width; ++x) rows.values[size_t(y) * mask.width + x] = 0;
-  return rows;
+  image::Mask low = mask;
+  const uint32_t from = bottom - (bottom - top) / 4;
+  for (uint32_t y = 0; y < std::min(from, mask.height); ++y)
+    for (uint32_t x = 0; x < mask.width; ++x) low.values[size_t(y) * mask.width + x] = 0;
+  return low;
 }
 
 // How a frame of the teapot's body compares with the reference.
@@ -64,9 +61,8 @@ struct BodyError {
   uint32_t holes = 0;     // black (the mirror's own colour, nothing reflected) where the
                           // reference shows something lit
   double mean = 0.0;      // mean absolute error
-  double shoulder = 0.0;  // the same over the second eighth of the rows (the body's
-                          // shoulder under the lid's ring)
-  double base = 0.0;      // over the lowest quarter (the base and the foot's crease)
+  double base = 0.0;      // the same over the lowest quarter of the rows (the base and
+                          // the foot's crease)
 };
 
 BodyError renderedBodyError(const gpu::Context& ctx, VkCommandPool pool, const scene::Scene& scene,
@@ -83,12 +79,10 @@ BodyError renderedBodyError(const gpu::Context& ctx, VkCommandPool pool, const s
     e.holes += mask.values[i] && brightest(frame.image, i) < 0.01f && brightest(expected.image, i) > 0.1f;
   const image::CompareResult compared = compareOn(frame.image, expected.image, mask);
   e.mean = compared.meanAbsError;
-  e.shoulder = compareOn(frame.image, expected.image, rowsOf(mask, 1, 2)).meanAbsError;
-  e.base = compareOn(frame.image, expected.image, rowsOf(mask, 6, 8)).meanAbsError;
-  std::printf("built-in teapot at %ux%u, %s: %u holes, mean %.5f over %llu pixels, %.5f over the "
-              "shoulder, %.5f over the base\n",
+  e.base = compareOn(frame.image, expected.image, lowestQuarter(mask)).meanAbsError;
+  std::printf("built-in teapot at %ux%u, %s: %u holes, mean %.5f over %llu pixels, %.5f over the base\n",
               size, size, severalReflections ? "every reflection" : "one reflection", e.holes, e.mean,
-              static_cast<unsigned long long>(compared.pixelCount), e.shoulder, e.base);
+              static_cast<unsigned long long>(compared.pixelCount), e.base);
   destroyTestHost(ctx.device, host);
   return e;
 }
@@ -111,17 +105,12 @@ TEST_F(ApiCreaseTest, EveryReflectionLeavesFewHolesBesideTheCreases) {
   // refined midpoint off the patch ending its reflection; 510, 0.0195 and
   // 0.0462 with the triangles whose vertices all reflect off the patch probed
   // at their edges' midpoints; 480, 0.0193 and 0.0453 with both (one
-  // reflection per vertex: 625, 0.0273, 0.0467). 430, 0.0180 and 0.0460,
-  // 0.0271 over the shoulder, with a later patch's cut carried on past its
-  // last probe that reflects where its solves ran out of iterations and
-  // patch 0's edge pass solving to 24 iterations, not 8 (483, 0.0190 and
-  // 0.0453 with neither; 0.0293 over the shoulder at 8 iterations; the base
-  // a little worse with the cuts carried on). The numbers vary by about 0.5%
-  // from run to run (the order of the edge pass's extra triangles is its
-  // atomics').
+  // reflection per vertex: 625, 0.0273, 0.0467). 427 to 430, 0.0183 and
+  // 0.0460 with a later patch's cut carried on past its last probe that
+  // reflects where its solves ran out of iterations (the base a little
+  // worse).
   EXPECT_LT(e[1].holes, 445u);
-  EXPECT_LT(e[1].mean, 0.0187);
-  EXPECT_LT(e[1].shoulder, 0.0280);
+  EXPECT_LT(e[1].mean, 0.0190);
   EXPECT_LT(e[1].base, 0.0476);
 }
 
@@ -132,10 +121,10 @@ TEST_F(ApiCreaseTest, EveryReflectionFillsTheTopOfTheBodyAtTheBuiltInView) {
   const scene::Camera& camera = builtin.cameras.front();
   const reference::ReferenceResult expected = referenceOf(builtin, camera, kBuiltinSize);
   const BodyError e = renderedBodyError(ctx(), commandPool(), builtin, camera, kBuiltinSize, true, expected);
-  // Measured on lavapipe: 408 holes, mean 0.0180 to 0.0182 (457 and 0.0190
-  // with a later patch's cuts not carried on).
-  EXPECT_LT(e.holes, 422u);
-  EXPECT_LT(e.mean, 0.0188);
+  // Measured on lavapipe: 409 holes, mean 0.0183 (458 and 0.0193 with a
+  // later patch's cuts not carried on).
+  EXPECT_LT(e.holes, 424u);
+  EXPECT_LT(e.mean, 0.0190);
 }
 
 }  // namespace
