@@ -47,11 +47,11 @@ constexpr float kMinChordInRefinePixels = 16.0f;
 // (host_edges.glsl's boundary). On the built-in scene at 512x512 (lavapipe,
 // 2026-12-15), every reflection, mean FLIP over the teapot's body (means of
 // 3 renders; one render varies by up to 0.001, the order of the extra
-// triangles being the atomics'): 0.0554 not carried,
-// 0.0532 at 4, 0.0521 at 6, 0.0512 at 8, 0.0518 at 12, one render 0.0530 at
-// 16 (the top of the body, where the lid, its ring and neck meet it, fills
-// in: 0.141 -> 0.098 mean over its rows at 8, while farther the rows below
-// it and the base get worse).
+// triangles being the atomics'): 0.0554 not carried, 0.0532 at 4, 0.0521 at
+// 6, 0.0512 at 8, 0.0518 at 12, one render 0.0530 at 16 (the top of the
+// body, where the lid, its ring and neck meet it, fills in: 0.141 -> 0.097
+// mean over its rows at 8, while farther the rows below it and the base get
+// worse).
 constexpr float kPatchCutReach = 8.0f;
 
 // A compute pipeline of the pass made from `code` on first use, into `pipeline`.
