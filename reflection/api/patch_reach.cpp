@@ -26,8 +26,6 @@ constexpr float kPositionSlack = 0.01f;
 // rounding: radians to spare in the angle tests.
 constexpr float kAngleSlack = 0.01f;
 
-glm::vec3 position(const float* p, uint32_t v) { return {p[3 * v], p[3 * v + 1], p[3 * v + 2]}; }
-
 float angleBetween(const glm::vec3& a, const glm::vec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
@@ -88,7 +86,7 @@ MeshAround meshAround(const float* positions, uint32_t vertexCount, const uint32
   MeshAround m{positions, indices, {}, areaWeightedNormals(positions, vertexCount, indices, indexCount), {}, {}, {}};
   m.directions.resize(vertexCount);
   for (uint32_t v = 0; v < vertexCount; ++v) {
-    const glm::vec3 d = position(positions, v) - origin;
+    const glm::vec3 d = vertexPosition(positions, v) - origin;
     m.size = std::max(m.size, glm::length(d));
     m.directions[v] = glm::length(d) > 0.0f ? glm::normalize(d) : glm::vec3(0.0f);
   }
@@ -98,7 +96,8 @@ MeshAround meshAround(const float* positions, uint32_t vertexCount, const uint32
   m.spans.resize(triangles);
   for (uint32_t t = 0; t < triangles; ++t) {
     const uint32_t* i = indices + 3 * t;
-    const glm::vec3 a = position(positions, i[0]), b = position(positions, i[1]), c = position(positions, i[2]);
+    const glm::vec3 a = vertexPosition(positions, i[0]), b = vertexPosition(positions, i[1]),
+                    c = vertexPosition(positions, i[2]);
     const glm::vec3 facet = glm::cross(b - a, c - a);
     m.facets[t] = glm::length(facet) > 0.0f ? glm::normalize(facet) : glm::vec3(0.0f);
     const glm::vec3 axis = (a + b + c) / 3.0f - origin;
@@ -123,7 +122,7 @@ struct Gathered {
 void takeWhole(const MeshAround& m, uint32_t t, Gathered& g) {
   for (int c = 0; c < 3; ++c) {
     const uint32_t v = m.indices[3 * t + c];
-    g.points.push_back(position(m.positions, v));
+    g.points.push_back(vertexPosition(m.positions, v));
     if (glm::length(m.normals[v]) > 0.0f) g.normals.push_back(m.normals[v]);
   }
   if (glm::length(m.facets[t]) > 0.0f) g.normals.push_back(m.facets[t]);
@@ -141,13 +140,13 @@ void takeNear(const MeshAround& m, uint32_t t, const std::array<bool, 3>& near, 
   if (grazing && glm::length(m.facets[t]) > 0.0f) g.normals.push_back(m.facets[t]);
   for (int u = 0; u < 3; ++u) {
     if (!near[u]) continue;
-    g.points.push_back(position(m.positions, i[u]));
+    g.points.push_back(vertexPosition(m.positions, i[u]));
     if (glm::length(m.normals[i[u]]) > 0.0f) g.normals.push_back(m.normals[i[u]]);
     for (int v = 0; v < 3; ++v) {
       if (near[v]) continue;
       const float apart = angleBetween(m.directions[i[u]], m.directions[i[v]]);
       const float f = apart > 0.0f ? std::min(1.0f, 1.5f * slack / apart) : 1.0f;
-      g.points.push_back(glm::mix(position(m.positions, i[u]), position(m.positions, i[v]), f));
+      g.points.push_back(glm::mix(vertexPosition(m.positions, i[u]), vertexPosition(m.positions, i[v]), f));
       const glm::vec3 n = glm::mix(m.normals[i[u]], m.normals[i[v]], f);
       if (glm::length(n) > 0.0f) g.normals.push_back(glm::normalize(n));
     }
@@ -208,10 +207,9 @@ std::vector<std::vector<PatchPiece>> patchPieces(const float* positions, uint32_
   // The key the pieces are cut by: the triangle's centre over the size, its facet normal.
   std::vector<Key> keys(triangles);
   for (uint32_t t = 0; t < triangles; ++t) {
-    const glm::vec3 c = (position(positions, indices[3 * t]) +
-                                                 position(positions, indices[3 * t + 1]) +
-                                                 position(positions, indices[3 * t + 2])) /
-                                                    (3.0f * std::max(m.size, 1e-30f));
+    const glm::vec3 c = (vertexPosition(positions, indices[3 * t]) + vertexPosition(positions, indices[3 * t + 1]) +
+                         vertexPosition(positions, indices[3 * t + 2])) /
+                        (3.0f * std::max(m.size, 1e-30f));
     keys[t] = {c.x, c.y, c.z, m.facets[t].x, m.facets[t].y, m.facets[t].z};
   }
   // A texel spans at most 2 / faceSize radians (at a face's centre).

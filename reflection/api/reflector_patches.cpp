@@ -18,8 +18,6 @@ constexpr uint32_t kMinPatchTriangles = 8;
 // over the mesh's size (a curvature radius of 50 sizes is flat).
 constexpr float kConcaveCurvature = 0.02f;
 
-glm::vec3 position(const float* p, uint32_t v) { return {p[3 * v], p[3 * v + 1], p[3 * v + 2]}; }
-
 // Union-find over triangles sharing a vertex.
 uint32_t root(std::vector<uint32_t>& parent, uint32_t x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -33,7 +31,8 @@ std::vector<glm::vec3> areaWeightedNormals(const float* positions, uint32_t vert
   std::vector<glm::vec3> normals(vertexCount, glm::vec3(0.0f));
   for (uint32_t t = 0; t < indexCount / 3; ++t) {
     const uint32_t* i = indices + 3 * t;
-    const glm::vec3 a = position(positions, i[0]), b = position(positions, i[1]), c = position(positions, i[2]);
+    const glm::vec3 a = vertexPosition(positions, i[0]), b = vertexPosition(positions, i[1]),
+                    c = vertexPosition(positions, i[2]);
     const glm::vec3 n = glm::cross(b - a, c - a);  // area-weighted
     for (int k = 0; k < 3; ++k) normals[i[k]] += n;
   }
@@ -54,7 +53,7 @@ PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const 
     const uint32_t* i = indices + 3 * t;
     for (int k = 0; k < 3; ++k) {
       const uint32_t u = i[k], v = i[(k + 1) % 3];
-      const glm::vec3 along = position(positions, v) - position(positions, u);
+      const glm::vec3 along = vertexPosition(positions, v) - vertexPosition(positions, u);
       const float squared = glm::dot(along, along);
       // dot(dn, dp) / |dp|^2: the normal curvature along the edge, negative
       // where the normals converge (the surface curves inwards).
@@ -105,8 +104,8 @@ PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const 
   for (uint32_t t = 0; t < triangles; ++t) {
     const uint32_t k = split.patchOfTriangle[t];
     for (int c = 0; c < 3; ++c) {
-      split.lower[k] = glm::min(split.lower[k], position(positions, indices[3 * t + c]));
-      split.upper[k] = glm::max(split.upper[k], position(positions, indices[3 * t + c]));
+      split.lower[k] = glm::min(split.lower[k], vertexPosition(positions, indices[3 * t + c]));
+      split.upper[k] = glm::max(split.upper[k], vertexPosition(positions, indices[3 * t + c]));
     }
   }
   // Candidates: triangle centres spread evenly through each patch's list.
@@ -117,7 +116,7 @@ PatchSplit splitIntoPatches(const float* positions, uint32_t vertexCount, const 
       const uint32_t t = split.order[split.firstTriangle[k] + uint32_t(uint64_t(j) * n / kPatchCandidates)];
       const uint32_t* i = indices + 3 * t;
       const glm::vec3 centre =
-          (position(positions, i[0]) + position(positions, i[1]) + position(positions, i[2])) / 3.0f;
+          (vertexPosition(positions, i[0]) + vertexPosition(positions, i[1]) + vertexPosition(positions, i[2])) / 3.0f;
       const glm::vec3 normal = glm::normalize(normals[i[0]] + normals[i[1]] + normals[i[2]]);
       split.candidates[2 * (k * kPatchCandidates + j)] = glm::vec4(centre, float(k));
       split.candidates[2 * (k * kPatchCandidates + j) + 1] = glm::vec4(normal, 0.0f);

@@ -41,6 +41,11 @@ struct PatchSplit {
   std::vector<std::vector<PatchPiece>> pieces;
 };
 
+// Vertex v of `positions` (float3 each).
+inline glm::vec3 vertexPosition(const float* positions, uint32_t v) {
+  return {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]};
+}
+
 // Per vertex of `positions` (float3 each), the unit sum of its triangles'
 // area-weighted normals (0 for a vertex of no triangle).
 std::vector<glm::vec3> areaWeightedNormals(const float* positions, uint32_t vertexCount, const uint32_t* indices,
