@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/image/compare.h"
 #include "engine/image/exr_io.h"
 #include "engine/image/png_io.h"
 #include "engine/scene/gltf_writer.h"
@@ -249,9 +250,7 @@ TEST(SpecularCli, FinerShadowMapsComeCloserToTheReference) {
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const image::ImageRGBA a = image::readExr(raster);
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    for (size_t i = 0; i < a.pixels.size(); ++i)
-      error[k] += std::abs(a.pixels[i].r - b.pixels[i].r) + std::abs(a.pixels[i].g - b.pixels[i].g) +
-                  std::abs(a.pixels[i].b - b.pixels[i].b);
+    error[k] = image::compareImages(a, b).linearMeanAbsError;
   }
   EXPECT_LT(error[1], 0.8 * error[0]) << "32: " << error[0] << ", 2048: " << error[1];
 }
