@@ -32,13 +32,32 @@ float shadowVisibility(uint lightIndex, vec3 position, vec3 n) {
   vec3 lookup = position + n * (texel * shadow.normalOffsetTexels);
   uint layer = shadow.firstLayer;
   if (shadow.layerCount == 6u) layer += shadowCubeFace(lookup - lights[lightIndex].positionType.xyz);
+  vec2 texelUv = 1.0 / vec2(textureSize(shadowMap, 0).xy);
+  if (shadow.perspective == 0u && shadow.layerCount > 1u && shadow.layerCount != 6u) {
+    // Nested orthographic layers, finest first (a focus, then the whole
+    // scene): the first whose drawn area holds every tap. A layer's texel is
+    // the first's scaled by the ratio of their matrices' x scales.
+    mat4 first = shadowMatrices[layer];
+    float firstScale = length(vec3(first[0][0], first[1][0], first[2][0]));
+    vec2 inner = 1.0 - 2.0 * (float(shadow.filterRadius) + 1.0) * texelUv;
+    for (uint k = 0u; k < shadow.layerCount; ++k) {
+      mat4 m = shadowMatrices[shadow.firstLayer + k];
+      float layerTexel = shadow.texelSize * firstScale / length(vec3(m[0][0], m[1][0], m[2][0]));
+      vec3 p = position + n * (layerTexel * shadow.normalOffsetTexels);
+      vec4 c = m * vec4(p, 1.0);
+      if (k + 1u == shadow.layerCount || all(lessThanEqual(abs(c.xy), inner * c.w))) {
+        layer = shadow.firstLayer + k;
+        lookup = p;
+        break;
+      }
+    }
+  }
   vec4 clip = shadowMatrices[layer] * vec4(lookup, 1.0);
   if (clip.w <= 0.0) return 1.0;
   vec3 ndc = clip.xyz / clip.w;
   // Outside the light's frustum nothing was drawn that could shadow it.
   if (any(greaterThan(abs(ndc.xy), vec2(1.0))) || ndc.z > 1.0) return 1.0;
   vec2 uv = ndc.xy * 0.5 + 0.5;
-  vec2 texelUv = 1.0 / vec2(textureSize(shadowMap, 0).xy);
   int taps = max(2 * int(shadow.filterRadius), 1);
   float centre = 0.5 * float(taps - 1);
   float lit = 0.0;

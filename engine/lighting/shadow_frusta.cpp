@@ -30,16 +30,24 @@ glm::vec3 upFor(glm::vec3 forward) {
 // inside the frustum read texels that were drawn.
 float marginTexels(const ShadowSettings& settings) { return float(settings.filterRadius) + 2.0f; }
 
-glm::mat4 orthographicFit(glm::vec3 direction, glm::vec3 lo, glm::vec3 hi,
+// The layer over box [lo, hi] seen from `direction`, its depth range over
+// [depthLo, depthHi] (which holds the box).
+glm::mat4 orthographicFit(glm::vec3 direction, glm::vec3 lo, glm::vec3 hi, glm::vec3 depthLo, glm::vec3 depthHi,
                           const ShadowSettings& settings, float& texelSize) {
   const glm::vec3 centre = 0.5f * (lo + hi);
-  const float radius = std::max(0.5f * glm::length(hi - lo), 1.0e-3f);
+  const float radius = std::max(0.5f * glm::length(depthHi - depthLo), 1.0e-3f);
   const glm::mat4 view = glm::lookAtRH(centre - direction * (2.0f * radius), centre, upFor(direction));
   glm::vec3 vlo(1.0e30f), vhi(-1.0e30f);
   for (const glm::vec3& corner : corners(lo, hi)) {
     const glm::vec3 p = glm::vec3(view * glm::vec4(corner, 1.0f));
     vlo = glm::min(vlo, p);
     vhi = glm::max(vhi, p);
+  }
+  float zlo = 1.0e30f, zhi = -1.0e30f;
+  for (const glm::vec3& corner : corners(depthLo, depthHi)) {
+    const float z = (view * glm::vec4(corner, 1.0f)).z;
+    zlo = std::min(zlo, z);
+    zhi = std::max(zhi, z);
   }
   // Square texels over the larger side, grown by the filter margin.
   const float halfSide = 0.5f * std::max({vhi.x - vlo.x, vhi.y - vlo.y, 2.0e-3f});
@@ -50,9 +58,20 @@ glm::mat4 orthographicFit(glm::vec3 direction, glm::vec3 lo, glm::vec3 hi,
   const float depthMargin = 0.01f * radius;
   // View space looks down -Z: near is -max z, far is -min z.
   const glm::mat4 projection = glm::orthoRH_ZO(mid.x - grown, mid.x + grown, mid.y - grown,
-                                               mid.y + grown, -vhi.z - depthMargin,
-                                               -vlo.z + depthMargin);
+                                               mid.y + grown, -zhi - depthMargin, -zlo + depthMargin);
   return projection * view;
+}
+
+// The focus inside the bounds, or none when it adds nothing: empty there, or
+// at least half the bounds' size on every axis (a layer over it would be
+// hardly finer than the whole scene's).
+std::optional<ShadowFocus> clippedFocus(const std::optional<ShadowFocus>& focus, glm::vec3 lo, glm::vec3 hi) {
+  if (!focus) return std::nullopt;
+  const ShadowFocus clipped{glm::max(focus->lo, lo), glm::min(focus->hi, hi)};
+  const glm::vec3 size = clipped.hi - clipped.lo;
+  if (!(size.x > 0.0f && size.y > 0.0f && size.z > 0.0f)) return std::nullopt;
+  if (glm::all(glm::greaterThanEqual(size, 0.5f * (hi - lo)))) return std::nullopt;
+  return clipped;
 }
 
 // Near and far planes for a perspective layer at `eye` that must hold the bounds.
@@ -77,6 +96,8 @@ float widened(float tanHalf, const ShadowSettings& settings) {
   const float resolution = float(settings.resolution);
   return tanHalf * resolution / (resolution - 2.0f * marginTexels(settings));
 }
+
+bool isFinite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 std::string scientific(double value) {
   char text[32];
@@ -109,6 +130,10 @@ ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::ve
   if (settings.filterRadius > 4)
     fail("shadow settings", "filter radius " + std::to_string(settings.filterRadius) + " over 4");
   checkRenderableBounds(boundsMin, boundsMax);
+  if (settings.focus && !(isFinite(settings.focus->lo) && isFinite(settings.focus->hi) &&
+                          glm::all(glm::lessThanEqual(settings.focus->lo, settings.focus->hi))))
+    fail("shadow settings", "focus box is not finite and ordered");
+  const std::optional<ShadowFocus> focus = clippedFocus(settings.focus, boundsMin, boundsMax);
 
   ShadowPlan plan;
   for (const gpu_shared::LightData& light : lights) {
@@ -122,11 +147,16 @@ ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::ve
     const float resolution = float(settings.resolution);
 
     if (type == SPEC_LIGHT_DIRECTIONAL) {
-      float texelSize = 0.0f;
-      plan.layers.push_back(orthographicFit(direction, boundsMin, boundsMax, settings, texelSize));
-      shadow.layerCount = 1;
+      // The first layer's texel is the light's (shadow_lookup.glsl scales it
+      // for the next by their matrices).
+      float texelSize = 0.0f, wholeTexelSize = 0.0f;
+      if (focus)
+        plan.layers.push_back(orthographicFit(direction, focus->lo, focus->hi, boundsMin, boundsMax, settings, texelSize));
+      plan.layers.push_back(
+          orthographicFit(direction, boundsMin, boundsMax, boundsMin, boundsMax, settings, wholeTexelSize));
+      shadow.layerCount = focus ? 2 : 1;
       shadow.perspective = 0;
-      shadow.texelSize = texelSize;
+      shadow.texelSize = focus ? texelSize : wholeTexelSize;
     } else if (type == SPEC_LIGHT_SPOT && std::acos(std::clamp(light.cone.x, -1.0f, 1.0f)) <= kWideSpotRadians) {
       const float tanHalf = widened(std::tan(std::acos(light.cone.x)), settings);
       plan.layers.push_back(perspectiveLayer(position, direction, upFor(direction), tanHalf,

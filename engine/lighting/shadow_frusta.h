@@ -2,7 +2,8 @@
 // Where each light's shadow map looks: one view-projection per layer of the
 // shadow-map array, fitted to the scene's world bounds. CPU only: engine/render's
 // shadow pass and the reflection module's own (reflection/api) plan with it.
-// - Directional: one orthographic layer whose box holds the whole scene.
+// - Directional: one orthographic layer whose box holds the whole scene; with
+//   a focus (ShadowSettings::focus), first a finer one over the focus.
 // - Spot with outer cone <= kWideSpotRadians: one perspective layer over the
 //   cone (widened by the PCF footprint).
 // - Point, and wider spots: six 90-degree perspective layers, the faces of a
@@ -12,6 +13,7 @@
 // the shader turns NDC xy into texture coordinates with ndc * 0.5 + 0.5, the
 // same mapping the rasterizer used when it drew the layer.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -23,8 +25,20 @@ namespace spec::lighting {
 
 inline constexpr float kWideSpotRadians = 1.0471976f;  // 60 degrees
 
+// A world box that needs finer shadows than one layer over the whole scene
+// gives: a curved mirror magnifies its surroundings (a teapot's base shows the
+// table beside it many times larger than the table is drawn). A directional
+// light gets a second orthographic layer, first, over the focus's width seen
+// from the light and the whole scene's depth (so casters outside the box still
+// shadow it); a lookup uses the first layer that holds it (shadow_lookup.glsl).
+struct ShadowFocus {
+  glm::vec3 lo{0.0f};
+  glm::vec3 hi{0.0f};
+};
+
 struct ShadowSettings {
   uint32_t resolution = 1024;     // texels per side of every layer
+  std::optional<ShadowFocus> focus;  // none: one layer per directional light
   uint32_t filterRadius = 1;      // 2r x 2r bilinear compare taps; 1: 3x3 texels, 4 taps
   float depthBiasConstant = 2.0f;  // Vulkan depthBiasConstantFactor
   float depthBiasSlope = 1.5f;     // depthBiasSlopeFactor
@@ -53,7 +67,9 @@ inline constexpr double kMinRenderFeatures = 512.0;
 void checkRenderableBounds(glm::vec3 boundsMin, glm::vec3 boundsMax);
 
 // Throws spec::Error for a zero resolution or a filter radius over 4, and for
-// bounds that checkRenderableBounds refuses.
+// bounds that checkRenderableBounds refuses, and for a focus that is not
+// finite and ordered. The focus is clipped to the bounds; one empty there, or
+// at least half their size on every axis, adds no layer.
 ShadowPlan planShadows(const std::vector<gpu_shared::LightData>& lights, glm::vec3 boundsMin,
                        glm::vec3 boundsMax, const ShadowSettings& settings);
 

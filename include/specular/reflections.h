@@ -700,7 +700,9 @@ typedef struct SpecularLight {
 typedef struct SpecularLightShadow {
   uint32_t firstLayer;
   uint32_t layerCount;   /* 0: unshadowed; 1: one map; 6: cube faces +X,-X,+Y,-Y,+Z,-Z
-                            around the light position */
+                            around the light position; 2 to 4 with perspective 0: nested
+                            orthographic maps, finest first (a point uses the first whose
+                            area holds its filter taps; texelSize is the first's) */
   uint32_t filterRadius; /* PCF: 2r x 2r bilinear compare taps, one texel apart (0: one tap) */
   uint32_t perspective;  /* 1: perspective layers (point, spot), 0: orthographic */
   float texelSize;       /* world size of a texel (per unit distance when perspective) */

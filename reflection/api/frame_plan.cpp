@@ -51,6 +51,8 @@ void preparePipelines(SpecularContext_T& c, const FramePlan& plan) {
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+// SpecularLightShadow::layerCount of nested orthographic maps (shadow_lookup.glsl).
+constexpr uint32_t kMaxNestedShadowLayers = 4;
 
 static_assert(sizeof(SpecularLight) == sizeof(gpu_shared::LightData), "SpecularLight is LightData");
 static_assert(sizeof(SpecularLightShadow) == sizeof(gpu_shared::LightShadow),
@@ -354,8 +356,10 @@ FramePlan planFrame(SpecularContext_T& c, const SpecularFrameDesc& f) {
     if (f.lightCount > 0 && !s.lightShadows) bad("frame.shadows.lightShadows is null");
     for (uint32_t i = 0; i < f.lightCount; ++i) {
       const SpecularLightShadow& ls = s.lightShadows[i];
-      if (ls.layerCount != 0 && ls.layerCount != 1 && ls.layerCount != 6)
-        bad("frame.shadows.lightShadows[" + std::to_string(i) + "].layerCount must be 0, 1 or 6");
+      const bool nested = ls.perspective == 0 && ls.layerCount >= 2 && ls.layerCount <= kMaxNestedShadowLayers;
+      if (ls.layerCount != 0 && ls.layerCount != 1 && ls.layerCount != 6 && !nested)
+        bad("frame.shadows.lightShadows[" + std::to_string(i) +
+            "].layerCount must be 0, 1, 6, or 2 to 4 with perspective 0");
       if (uint64_t(ls.firstLayer) + ls.layerCount > s.layerCount)
         bad("frame.shadows.lightShadows[" + std::to_string(i) + "] names layers beyond layerCount " +
             std::to_string(s.layerCount));

@@ -8,6 +8,7 @@ specular_add_test(specular_render_tests
     renderable_bounds_test.cpp
     scene_packing_test.cpp
     shadow_culling_test.cpp
+    shadow_focus_test.cpp
     shadow_test.cpp
     texture_test.cpp
   LIBS specular_render specular_test_support specular_scene specular_image)
