@@ -1,5 +1,6 @@
 #include "engine/scene/scene_stats.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace spec::scene {
@@ -13,6 +14,23 @@ void instanceBounds(const Scene& scene, uint32_t instance, glm::vec3& lo, glm::v
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }
+}
+
+bool reflectorSurroundings(const Scene& scene, float margin, glm::vec3& lo, glm::vec3& hi) {
+  glm::vec3 all(std::numeric_limits<float>::infinity()), allHi(-all);
+  for (uint32_t i = 0; i < scene.instances.size(); ++i) {
+    if (!scene.instances[i].reflector) continue;
+    glm::vec3 a, b;
+    instanceBounds(scene, i, a, b);
+    all = glm::min(all, a);
+    allHi = glm::max(allHi, b);
+  }
+  if (!(all.x <= allHi.x)) return false;
+  const glm::vec3 size = allHi - all;
+  const float grow = margin * std::max(size.x, std::max(size.y, size.z));
+  lo = all - glm::vec3(grow);
+  hi = allHi + glm::vec3(grow);
+  return true;
 }
 
 SceneStats computeStats(const Scene& scene) {

@@ -26,4 +26,9 @@ SceneStats computeStats(const Scene& scene);
 // World-space bounds of one instance (lo > hi for an empty mesh).
 void instanceBounds(const Scene& scene, uint32_t instance, glm::vec3& lo, glm::vec3& hi);
 
+// The world bounds of every reflector instance together, grown on every side
+// by `margin` times their largest side: the surroundings that the reflectors
+// show magnified. False (lo, hi untouched) when no reflector has a vertex.
+bool reflectorSurroundings(const Scene& scene, float margin, glm::vec3& lo, glm::vec3& hi);
+
 }  // namespace spec::scene

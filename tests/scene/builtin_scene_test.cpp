@@ -158,5 +158,19 @@ TEST(SceneStats, CountsAndBounds) {
   EXPECT_FLOAT_EQ(stats.boundsMax.y, 2.5f);
 }
 
+// The mirror sphere of radius 1 at (0, 1.5, 0): its bounds, grown by half
+// their largest side (2) on every side; none once no instance reflects.
+TEST(SceneStats, ReflectorSurroundingsGrowTheReflectorsBounds) {
+  Scene scene = makeMirrorSphereScene(1.0f, {0.0f, 1.5f, 0.0f});
+  glm::vec3 lo, hi;
+  ASSERT_TRUE(reflectorSurroundings(scene, 0.5f, lo, hi));
+  EXPECT_NEAR(lo.x, -2.0f, 1e-3f);
+  EXPECT_NEAR(lo.y, -0.5f, 1e-3f);
+  EXPECT_NEAR(hi.y, 3.5f, 1e-3f);
+  EXPECT_NEAR(hi.z, 2.0f, 1e-3f);
+  for (Instance& instance : scene.instances) instance.reflector.reset();
+  EXPECT_FALSE(reflectorSurroundings(scene, 0.5f, lo, hi));
+}
+
 }  // namespace
 }  // namespace spec::scene
