@@ -18,11 +18,14 @@ void upload(const gpu::Context& ctx, VkCommandPool pool, const gpu::Buffer& buff
   if (!items.empty()) gpu::uploadToBuffer(ctx, pool, buffer, items.data(), items.size() * sizeof(T));
 }
 
-// The shadow frusta follow the lights and the scene's bounds; the light count
-// and so the layer count stay, so the buffers are rewritten in place.
-void replanShadows(const gpu::Context& ctx, VkCommandPool pool, render::Renderer& renderer) {
+// The shadow frusta follow the lights, the scene's bounds and the focus (the
+// reflectors' surroundings, when the renderer has one); the light count and so
+// the layer count stay, so the buffers are rewritten in place.
+void replanShadows(const gpu::Context& ctx, VkCommandPool pool, render::Renderer& renderer,
+                   const std::optional<lighting::ShadowFocus>& focus) {
   const render::GpuScene& scene = *renderer.scene;
   render::ShadowPass& pass = renderer.shadowPass;
+  if (pass.settings.focus) pass.settings.focus = focus;
   lighting::ShadowPlan plan = lighting::planShadows(scene.lightData, scene.boundsMin, scene.boundsMax, pass.settings);
   if (plan.layers.size() != pass.plan.layers.size()) fail("scene pose", "the shadow layer count changed");
   pass.plan = std::move(plan);
@@ -60,9 +63,10 @@ void applyScenePose(const gpu::Context& ctx, VkCommandPool pool, reflection::Ref
   gpuScene.instanceBounds = std::move(packed.instanceBounds);
   upload(ctx, pool, gpuScene.instances, gpuScene.instanceData);
   upload(ctx, pool, gpuScene.lights, gpuScene.lightData);
-  replanShadows(ctx, pool, *r.renderer);
+  const std::optional<lighting::ShadowFocus> focus = reflection::shadowFocus(*r.scene, r.shadowFocusMargin);
+  replanShadows(ctx, pool, *r.renderer, focus);
   for (reflection::EnvMapReflector& reflector : r.envMap.reflectors)
-    replanShadows(ctx, pool, reflector.capture.faceRenderer);
+    replanShadows(ctx, pool, reflector.capture.faceRenderer, focus);
   if (r.exact.context) poseExactHost(r.exact, *r.scene, *r.renderer);
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstring>
 #include <exception>
+#include <optional>
 
 #include "engine/base/error.h"
 #include "engine/gpu/barriers.h"
@@ -11,6 +12,7 @@
 #include "engine/gpu/context.h"
 #include "engine/gpu/scope_exit.h"
 #include "engine/render/frame_readback.h"
+#include "engine/scene/scene_stats.h"
 #include "samples/host/world_vertices.h"
 #include "specular/reflections.h"
 
@@ -133,26 +135,37 @@ void recordExact(VkCommandBuffer cmd, ReflectionRenderer& r, const scene::Camera
 
 }  // namespace
 
+std::optional<lighting::ShadowFocus> shadowFocus(const scene::Scene& scene, float margin) {
+  lighting::ShadowFocus focus;
+  if (!(margin > 0.0f) || !scene::reflectorSurroundings(scene, margin, focus.lo, focus.hi)) return std::nullopt;
+  return focus;
+}
+
 ReflectionRenderer createReflectionRenderer(const gpu::Context& ctx, VkCommandPool pool,
                                             const scene::Scene& scene,
                                             const ReflectionRenderOptions& options) {
   ReflectionRenderer r;
   r.scene = &scene;
   r.method = options.method;
+  r.shadowFocusMargin = options.shadowFocusMargin;
   gpu::ScopeExit cleanup([&] {
     if (std::uncaught_exceptions() > 0) destroyReflectionRenderer(ctx.device, r);
   });
   r.gpuScene = std::make_unique<render::GpuScene>(render::uploadScene(ctx, pool, scene));
-  r.renderer = std::make_unique<render::Renderer>(render::createRenderer(
-      ctx, pool, *r.gpuScene, options.width, options.height, options.renderer));
+  const std::optional<lighting::ShadowFocus> focus = shadowFocus(scene, options.shadowFocusMargin);
+  render::RendererOptions rendererOptions = options.renderer;
+  if (!rendererOptions.shadows.focus) rendererOptions.shadows.focus = focus;
+  r.renderer = std::make_unique<render::Renderer>(
+      render::createRenderer(ctx, pool, *r.gpuScene, options.width, options.height, rendererOptions));
   if (options.method == ReflectionMethod::Exact) {
     createExact(ctx, pool, r, options.reflectors, options);
   } else if (options.method == ReflectionMethod::EnvMap) {
     std::vector<ReflectorSetup> setups =
         options.reflectors.empty() ? defaultReflectorSetups(scene, options.meshCubeFaceSize)
                                    : options.reflectors;
-    r.envMap = createEnvMapReflections(ctx, pool, *r.gpuScene, r.renderer->targets,
-                                       std::move(setups), options.envMap);
+    EnvMapOptions envMap = options.envMap;
+    if (!envMap.renderer.shadows.focus) envMap.renderer.shadows.focus = focus;
+    r.envMap = createEnvMapReflections(ctx, pool, *r.gpuScene, r.renderer->targets, std::move(setups), envMap);
   }
   return r;
 }

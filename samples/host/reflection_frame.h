@@ -13,6 +13,7 @@
 // records it, or envmap_reflections.h), then readback.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,12 @@ struct ReflectionRenderOptions {
   SpecularEdges edges = SPECULAR_EDGES_CLIP_AND_REFINE;  // Exact: between the vertices
   EnvMapOptions envMap;             // EnvMap
   render::RendererOptions renderer;  // the main view's shadows
+  // With directional lights, a finer shadow layer over the reflectors'
+  // surroundings (lighting::ShadowFocus), the reflectors' bounds grown by this
+  // times their largest side on every side, for the main view and the
+  // environment map's capture alike; 0: none (one layer over the scene).
+  // Unless the renderer options already name a focus.
+  float shadowFocusMargin = 0.5f;
   std::vector<ReflectorSetup> reflectors;  // empty: defaultReflectorSetups(scene, meshCubeFaceSize)
   uint32_t meshCubeFaceSize = 256;
   // Exact: copy the solver's results back every frame (ReflectionFrame::solves);
@@ -96,7 +103,12 @@ struct ReflectionRenderer {
   uint32_t worldVertices = 0;              // Exact: the results' length
   VkQueryPool timestamps = VK_NULL_HANDLE;  // Exact: the module's timestamps (when the queue has them)
   EnvMapReflections envMap;  // when method is EnvMap
+  float shadowFocusMargin = 0.0f;  // ReflectionRenderOptions's, for a new pose's focus
 };
+
+// ReflectionRenderOptions::shadowFocusMargin's focus for `scene`'s pose: none
+// for a margin of 0 or a scene without reflectors.
+std::optional<lighting::ShadowFocus> shadowFocus(const scene::Scene& scene, float margin);
 
 // Uploads `scene` (which must outlive the result) and builds the method's
 // passes. Throws spec::Error for bad sizes, options or scene data, and

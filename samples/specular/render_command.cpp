@@ -53,6 +53,9 @@ const char* kRenderHelp =
     "  --parallax             envmap: box-projected (parallax-corrected) lookup\n"
     "  --shadow-size N        shadow map texels a side per light layer, 16..8192 (default\n"
     "                         1024); the reference's shadows are exact\n"
+    "  --shadow-focus M       directional lights: a second, finer shadow layer over the\n"
+    "                         reflectors' bounds grown by M times their size each side,\n"
+    "                         0..8 (default 0.5; 0: one layer over the whole scene)\n"
     "  --bounces N            embree: mirror bounces followed per path, 0..16 (default 1)\n"
     "  --threads N            embree: CPU threads, 0 = all cores (default 0)\n"
     "%s"
@@ -75,7 +78,7 @@ int runRender(const std::vector<std::string>& argv) {
   for (const std::string& name : outputOptionNames()) valueOptions.push_back(name);
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
   for (const char* name :
-       {"--size", "--method", "--edges", "--reflections", "--envmap-size", "--shadow-size", "--bounces", "--threads", "--device"})
+       {"--size", "--method", "--edges", "--reflections", "--envmap-size", "--shadow-size", "--shadow-focus", "--bounces", "--threads", "--device"})
     valueOptions.push_back(name);
   const Arguments args(argv, valueOptions, {"--compare", "--parallax", "--cpu", "--validate", "--help"});
   if (args.has("--help")) {
@@ -109,6 +112,7 @@ int runRender(const std::vector<std::string>& argv) {
   options.envMap.parallaxCorrected = args.has("--parallax");
   options.renderer.shadows.resolution =
       uint32_t(args.integer("--shadow-size", 16, 8192).value_or(options.renderer.shadows.resolution));
+  options.shadowFocusMargin = args.number("--shadow-focus", 0.0f, 8.0f).value_or(options.shadowFocusMargin);
   args.integer("--bounces", 0, 16);
   args.integer("--threads", 0, 1024);
   args.integer("--device", 0, 64);

@@ -51,7 +51,7 @@ void parseLikeRender(const std::vector<std::string>& argv, const spec::scene::Sc
   std::vector<std::string> valueOptions = sceneOptionNames();
   for (const std::string& name : outputOptionNames()) valueOptions.push_back(name);
   for (const std::string& name : solverValueOptionNames()) valueOptions.push_back(name);
-  for (const char* name : {"--size", "--method", "--envmap-size", "--shadow-size", "--bounces", "--threads", "--device"})
+  for (const char* name : {"--size", "--method", "--envmap-size", "--shadow-size", "--shadow-focus", "--bounces", "--threads", "--device"})
     valueOptions.push_back(name);
   const Arguments args(argv, valueOptions, {"--compare", "--parallax", "--cpu", "--validate", "--help"});
 
@@ -67,6 +67,8 @@ void parseLikeRender(const std::vector<std::string>& argv, const spec::scene::Sc
     require(*faceSize >= 8 && *faceSize <= 4096, "--envmap-size out of range");
   if (auto shadowSize = args.integer("--shadow-size", 16, 8192))
     require(*shadowSize >= 16 && *shadowSize <= 8192, "--shadow-size out of range");
+  if (auto focus = args.number("--shadow-focus", 0.0f, 8.0f))
+    require(*focus >= 0.0f && *focus <= 8.0f, "--shadow-focus out of range");
   args.integer("--bounces", 0, 16);
   args.integer("--threads", 0, 1024);
   args.integer("--device", 0, 64);

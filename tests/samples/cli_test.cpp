@@ -35,7 +35,7 @@ TEST(SpecularCli, HelpDescribesEveryRenderOption) {
   EXPECT_EQ(run.exitCode, 0);
   for (const char* option : {"--scene", "--size", "--eye", "--target", "--up", "--fov", "--camera", "--out",
                              "--out-mask", "--method", "--validate", "--device", "--exposure", "--tonemap",
-                             "--shadow-size"})
+                             "--shadow-size", "--shadow-focus"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
   EXPECT_EQ(run.out.find("--cpu"), std::string::npos) << "--cpu is solve's alone";
   const CliRun solve = runCli({"solve", "--help"});
@@ -91,6 +91,9 @@ TEST(SpecularCli, NonsenseOptionValuesAreUsageErrors) {
       {{"render", "--envmap-size", "100000", "--out", out}, "--envmap-size 100000"},
       {{"render", "--shadow-size", "8", "--out", out}, "--shadow-size 8"},
       {{"render", "--shadow-size", "16384", "--out", out}, "--shadow-size 16384"},
+      {{"render", "--shadow-focus", "-1", "--out", out}, "--shadow-focus -1"},
+      {{"render", "--shadow-focus", "nan", "--out", out}, "--shadow-focus nan"},
+      {{"render", "--shadow-focus", "9", "--out", out}, "--shadow-focus 9"},
       {{"render", "--size", "100000x100000", "--out", out}, "--size 100000x100000"},
       {{"render", "--size", "512x", "--out", out}, "--size 512x"},
       {{"render", "--size", "512x512x2", "--out", out}, "--size 512x512x2"},
@@ -253,6 +256,36 @@ TEST(SpecularCli, FinerShadowMapsComeCloserToTheReference) {
     error[k] = image::compareImages(a, b).linearMeanAbsError;
   }
   EXPECT_LT(error[1], 0.8 * error[0]) << "32: " << error[0] << ", 2048: " << error[1];
+}
+
+// --shadow-focus: the finer layer over the teapot's surroundings brings the
+// shadows there closer to the reference's exact ones (the built-in view shows
+// the table round the teapot), and a point outside it still reads the whole
+// room's layer (the overview shows the floor's shadows; with the focus layer
+// only, they vanished: error 0.042 against 0.00045).
+TEST(SpecularCli, ShadowFocusSharpensShadowsNearTheReflectorAndKeepsTheRest) {
+  const std::string folder = freshTestFolder("shadow_focus");
+  for (const char* camera : {"default", "overview"}) {
+    const std::string reference = folder + "/reference_" + camera + ".exr";
+    const CliRun referenceRun = runCli({"render", "--scene", "builtin", "--camera", camera, "--size", "160x120",
+                                        "--method", "embree", "--bounces", "0", "--out", reference});
+    ASSERT_EQ(referenceRun.exitCode, 0) << referenceRun.err;
+    const image::ImageRGBA b = image::readExr(reference);
+    double error[2] = {0, 0};
+    const char* margins[2] = {"0", "0.5"};
+    for (int k = 0; k < 2; ++k) {
+      const std::string raster = folder + "/raster_" + camera + margins[k] + ".exr";
+      const CliRun run = runCli({"render", "--scene", "builtin", "--camera", camera, "--size", "160x120", "--method",
+                                 "none", "--shadow-focus", margins[k], "--validate", "--out", raster});
+      ASSERT_EQ(run.exitCode, 0) << run.err;
+      const image::ImageRGBA a = image::readExr(raster);
+      ASSERT_EQ(a.pixels.size(), b.pixels.size());
+      error[k] = image::compareImages(a, b).linearMeanAbsError;
+    }
+    // Measured: default 0.00076 without, 0.00044 with; overview 0.00056, 0.00045.
+    if (std::string(camera) == "default") EXPECT_LT(error[1], 0.8 * error[0]) << error[0] << ", " << error[1];
+    else EXPECT_LT(error[1], 1.1 * error[0]) << error[0] << ", " << error[1];
+  }
 }
 
 // `solve` writes one row per solved vertex with the documented header, the same
