@@ -7,6 +7,7 @@ specular_add_test(specular_api_tests
     api_memory_host.cpp
     api_memory_test.cpp
     api_mesh_reflector_test.cpp
+    api_host_shadows_test.cpp
     api_own_shadows_test.cpp
     api_patch_culling_test.cpp
     composite_test.cpp
