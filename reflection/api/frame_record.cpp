@@ -163,13 +163,14 @@ class Recorder {
     }
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead);
     const SolveWhere solveWhere = [this](const std::function<bool(const PlannedReflector&)>& which,
-                                         uint32_t flags) {
+                                         uint32_t flags, uint32_t maxIterations) {
       for (const PlannedReflector& x : plan_.reflectors) {
         if (!x.solvesNow() || !which(x)) continue;
         for (const auto& [first, end] : solvedRuns(x)) {
           gpu_shared::SolverParams params = x.params;
           params.counts = glm::uvec2(end, first);
           params.flags |= flags;
+          if (maxIterations > 0) params.kinds.w = std::min(params.kinds.w, maxIterations);
           if (c_.desc.disabledSkipRules & SPECULAR_SKIP_NO_REFLECTION_EARLY) params.flags &= ~SPEC_SOLVER_SHADOW_EXIT;
           recordSolve(cmd_, c_.solverPass, x.solverSet, params);
         }
@@ -178,7 +179,7 @@ class Recorder {
     // A split reflector's later patches start from what its patch 0 found
     // (patch_pass.h): solved after it.
     // A concave mirror's second images start from its first's (second_images.h).
-    solveWhere([](const PlannedReflector& x) { return x.patch <= 1 && !x.secondImage(); }, 0);
+    solveWhere([](const PlannedReflector& x) { return x.patch <= 1 && !x.secondImage(); }, 0, 0);
     gpu::memoryBarrier(cmd_, kCompute, kStorageWrite, kCompute, kStorageRead | kStorageWrite);
     const SolvedRuns runs = [this](const PlannedReflector& x) { return solvedRuns(x); };
     recordPatchSolves(cmd_, c_, plan_, patchSets_, runs, solveWhere);

@@ -41,9 +41,10 @@ std::vector<VkDescriptorSet> bindPatches(SpecularContext_T& context, FramePlan& 
 // The world-vertex ranges [first, end) a reflector solves.
 using SolvedRuns = std::function<std::vector<std::pair<uint32_t, uint32_t>>(const PlannedReflector&)>;
 // Records the solves of the reflectors that solve now and `which` selects,
-// with `flags` (SPEC_SOLVER_WARM_*) added to their parameters.
-using SolveWhere =
-    std::function<void(const std::function<bool(const PlannedReflector&)>& which, uint32_t flags)>;
+// with `flags` (SPEC_SOLVER_WARM_*) added to their parameters and at most
+// `maxIterations` iterations (0: the context's).
+using SolveWhere = std::function<void(const std::function<bool(const PlannedReflector&)>& which, uint32_t flags,
+                                      uint32_t maxIterations)>;
 
 // After the first solve of every reflector that is not a later patch (its
 // writes made visible): the starts, every patch's solve, then the filters,

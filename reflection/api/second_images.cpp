@@ -50,7 +50,7 @@ void recordSecondImageSolves(VkCommandBuffer cmd, const SpecularContext_T& c, co
   gpu::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  solveWhere(solvesNow, 0);
+  solveWhere(solvesNow, 0, 0);
 }
 
 }  // namespace spec::reflection::api
