@@ -40,12 +40,7 @@ layout(std430, set = 0, binding = 4) readonly buffer FirstPatch { SolverResult f
 #include "solver_warm_start.glsl"
 
 #include "host_patch_cube.glsl"
-
-// The cosine between a candidate's normal and the half vector of E and V
-// below which the vertex has no reflection on the patch to look for: 25
-// degrees, more than the normals turn between neighbouring candidates on the
-// teapot's patches.
-const float kSkipBelow = 0.906;
+#include "shared/patch_start.h"
 
 // The solve of vertex i starts from direction d about O (a warm start: status
 // converged, d in reserved0/1, the vertex's motion 0).
@@ -68,8 +63,24 @@ void skip(uint i, vec3 v) { local[i] = vec4(uintBitsToFloat(0x7fc00000u), v.yz, 
 shared vec3 candidateP[gl_WorkGroupSize.x];
 shared vec3 candidateN[gl_WorkGroupSize.x];
 shared vec4 candidateToE[gl_WorkGroupSize.x];
+shared vec3 candidateMirror[gl_WorkGroupSize.x];  // patchMirror
 
-void loadCandidates() {
+// The vertices that search the candidates, in cells of 8 invocations (as
+// llvmpipe runs them in step): per invocation its V (w 1 when it searches),
+// and per cell the candidates that may reach the skip score for a vertex of
+// the cell's ball (patchCandidateMayStart), two words of bits. A vertex
+// scores only those, in the same order: the same best candidate where one
+// reaches the skip score, and none where none does. On the built-in scene's
+// vertices a cell keeps 7% of a patch's candidates (the teapot's patches,
+// its cameras' eyes and random ones).
+const uint kCellSize = 8u;
+const uint kCells = gl_WorkGroupSize.x / kCellSize;
+shared vec4 searching[gl_WorkGroupSize.x];
+shared uint cellCandidates[2u * kCells];
+
+// Before the first barrier: the invocation's candidate, its vertex, and its
+// cell's bits cleared.
+void share(vec3 v, bool searches) {
   uint c = gl_LocalInvocationID.x;
   if (c < push.candidateCount) {
     vec3 p = candidates[2u * (push.candidateFirst + c)].xyz;
@@ -78,61 +89,80 @@ void loadCandidates() {
     candidateP[c] = p;
     candidateN[c] = n;
     candidateToE[c] = vec4(toE, dot(n, toE) > 0.0 ? 1.0 : 0.0);
+    candidateMirror[c] = patchMirror(n, toE);
+  }
+  searching[c] = vec4(v, searches ? 1.0 : 0.0);
+  if (c % kCellSize == 0u) {
+    cellCandidates[2u * (c / kCellSize)] = 0u;
+    cellCandidates[2u * (c / kCellSize) + 1u] = 0u;
+  }
+  barrier();
+}
+
+// The ball round the cell's searching vertices (w < 0: none searches).
+vec4 cellBall(uint cell) {
+  vec3 lower = vec3(3.0e38), upper = vec3(-3.0e38);
+  for (uint j = 0u; j < kCellSize; ++j) {
+    vec4 s = searching[cell * kCellSize + j];
+    if (s.w == 0.0) continue;
+    lower = min(lower, s.xyz);
+    upper = max(upper, s.xyz);
+  }
+  if (lower.x > upper.x) return vec4(0.0, 0.0, 0.0, -1.0);
+  return vec4(0.5 * (lower + upper), 0.5 * length(upper - lower));
+}
+
+// Each invocation of a cell tests every kCellSize-th candidate against the
+// cell's ball; then a barrier.
+void markCellCandidates() {
+  uint cell = gl_LocalInvocationID.x / kCellSize;
+  vec4 ball = cellBall(cell);
+  if (ball.w >= 0.0) {
+    for (uint c = gl_LocalInvocationID.x % kCellSize; c < push.candidateCount; c += kCellSize) {
+      if (candidateToE[c].w == 0.0) continue;  // turned away from the eye
+      if (patchCandidateMayStart(candidateP[c], candidateN[c], candidateMirror[c], ball))
+        atomicOr(cellCandidates[2u * cell + c / 32u], 1u << (c % 32u));
+    }
   }
   barrier();
 }
 
 // The start from the patch's candidate whose normal is nearest the half
 // vector of E and V, or no solve when no candidate's normal is near a mirror
-// direction.
+// direction (after markCellCandidates).
 void startFromCandidates(uint i, vec3 v) {
+  uint cell = gl_LocalInvocationID.x / kCellSize;
   float best = -2.0;
   vec3 start = vec3(0.0);
-  for (uint c = 0u; c < push.candidateCount; ++c) {
-    if (candidateToE[c].w == 0.0) continue;  // turned away from the eye
-    vec3 p = candidateP[c];
-    vec3 n = candidateN[c];
-    vec3 toE = candidateToE[c].xyz;
-    vec3 toV = normalize(v - p);
-    if (dot(n, toV) <= 0.0) continue;
-    float score = dot(normalize(toE + toV), n);
-    if (score > best) {
-      best = score;
-      start = p;
+  for (uint word = 0u; word < 2u; ++word) {
+    for (uint bits = cellCandidates[2u * cell + word]; bits != 0u; bits &= bits - 1u) {
+      uint c = 32u * word + uint(findLSB(bits));
+      float score = patchStartScore(candidateP[c], candidateN[c], candidateToE[c].xyz, v);
+      if (score > best) {
+        best = score;
+        start = candidateP[c];
+      }
     }
   }
-  if (best < kSkipBelow) skip(i, v);
+  if (best < SPEC_PATCH_SKIP_BELOW) skip(i, v);
   else startFrom(i, normalize(start - push.origin.xyz));
 }
 
-void main() {
-  if (push.mode != 1u) loadCandidates();  // before any invocation returns
-  uint i = push.first + gl_GlobalInvocationID.x;
-  if (i >= push.end) return;
+// True for a vertex at a finite V; one at infinity or NaN scores no
+// candidate and is skipped here (it would spoil its cell's ball).
+bool searchesCandidates(uint i, vec3 v) {
+  if (any(isnan(v)) || any(isinf(v))) {
+    skip(i, v);
+    return false;
+  }
+  return true;
+}
+
+// Mode 0 or 2: writes vertex i's start where it needs no candidate; true
+// where it does.
+bool startWithoutCandidates(uint i, vec3 v) {
   vec3 o = push.origin.xyz;
   uint bit = 1u << push.patchIndex;
-  if (push.mode == 1u) {
-    if (isnan(local[i].x)) {  // skipped by the start: its position back, no reflection
-      local[i] = vec4(local[i].w, local[i].yz, 0.0);
-      results[i].status = SPEC_SOLVER_NO_REFLECTION;
-      return;
-    }
-    SolverResult r = results[i];
-    bool answered = r.status == SPEC_SOLVER_CONVERGED || r.status == SPEC_SOLVER_MAX_ITERATIONS ||
-                    r.status == SPEC_SOLVER_UNSTABLE;
-    vec3 fromO = r.pointLength.xyz - o;
-    // An answer on the patch whose solve ran out of iterations ends the
-    // reflection too: the mesh's normals turn abruptly at the patch's border
-    // (a crease), and a vertex whose reflection would fall on it has no
-    // stationary point on either side, so the solver wanders along the crease.
-    // Its triangles, dropped whole, left holes beside the border; ended
-    // there, the edge pass cuts them where its probes still converge.
-    if (answered && ((dot(fromO, fromO) > 0.0 && (patchesNear(normalize(fromO), 1) & bit) == 0u) ||
-                     r.status == SPEC_SOLVER_MAX_ITERATIONS))
-      results[i].status = SPEC_SOLVER_NO_REFLECTION;
-    return;
-  }
-  vec3 v = local[i].xyz;
   if (push.mode == 2u) {
     // Patch 0 again: its answer kept where it converged on the patch, else
     // a start from the patch's candidates (the arc start can end on another
@@ -143,15 +173,52 @@ void main() {
         (patchesNear(normalize(fromO), 1) & bit) != 0u)
       startFrom(i, normalize(fromO));
     else if (r.status == SPEC_SOLVER_INSIDE) skip(i, v);  // no reflection anywhere
-    else if (r.status != SPEC_SOLVER_INVALID_INPUT) startFromCandidates(i, v);
-    return;
+    else if (r.status != SPEC_SOLVER_INVALID_INPUT) return searchesCandidates(i, v);
+    return false;
   }
   // Patch 0's answer (from the solver's arc start) where it lies on this patch.
   SolverResult first = firstPatch[i];
   vec3 firstFromO = first.pointLength.xyz - o;
   if ((first.status == SPEC_SOLVER_CONVERGED || first.status == SPEC_SOLVER_MAX_ITERATIONS) &&
-      dot(firstFromO, firstFromO) > 0.0 && (patchesNear(normalize(firstFromO), 0) & bit) != 0u)
+      dot(firstFromO, firstFromO) > 0.0 && (patchesNear(normalize(firstFromO), 0) & bit) != 0u) {
     startFrom(i, normalize(firstFromO));
-  else
-    startFromCandidates(i, v);
+    return false;
+  }
+  return searchesCandidates(i, v);
+}
+
+// Mode 1: vertex i's answer on the patch, or no reflection.
+void keepOnPatch(uint i) {
+  if (isnan(local[i].x)) {  // skipped by the start: its position back, no reflection
+    local[i] = vec4(local[i].w, local[i].yz, 0.0);
+    results[i].status = SPEC_SOLVER_NO_REFLECTION;
+    return;
+  }
+  SolverResult r = results[i];
+  bool answered = r.status == SPEC_SOLVER_CONVERGED || r.status == SPEC_SOLVER_MAX_ITERATIONS ||
+                  r.status == SPEC_SOLVER_UNSTABLE;
+  vec3 fromO = r.pointLength.xyz - push.origin.xyz;
+  // An answer on the patch whose solve ran out of iterations ends the
+  // reflection too: the mesh's normals turn abruptly at the patch's border
+  // (a crease), and a vertex whose reflection would fall on it has no
+  // stationary point on either side, so the solver wanders along the crease.
+  // Its triangles, dropped whole, left holes beside the border; ended
+  // there, the edge pass cuts them where its probes still converge.
+  uint bit = 1u << push.patchIndex;
+  if (answered && ((dot(fromO, fromO) > 0.0 && (patchesNear(normalize(fromO), 1) & bit) == 0u) ||
+                   r.status == SPEC_SOLVER_MAX_ITERATIONS))
+    results[i].status = SPEC_SOLVER_NO_REFLECTION;
+}
+
+void main() {
+  uint i = push.first + gl_GlobalInvocationID.x;
+  if (push.mode == 1u) {  // the same for the whole dispatch: no barrier skipped
+    if (i < push.end) keepOnPatch(i);
+    return;
+  }
+  vec3 v = i < push.end ? local[i].xyz : vec3(0.0);
+  bool searches = i < push.end && startWithoutCandidates(i, v);
+  share(v, searches);
+  markCellCandidates();
+  if (searches) startFromCandidates(i, v);
 }

@@ -9,6 +9,7 @@ specular_add_test(specular_api_tests
     api_mesh_reflector_test.cpp
     api_own_shadows_test.cpp
     api_patch_culling_test.cpp
+    patch_start_test.cpp
     composite_test.cpp
     api_pass_recorded_test.cpp
     api_requirements_test.cpp
