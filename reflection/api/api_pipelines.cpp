@@ -64,6 +64,11 @@ gpu::GraphicsPipelineDesc reflectedSceneState(VkPipelineCache cache, VkFormat de
   desc.depthCompare = VK_COMPARE_OP_LESS;
   desc.stencilTest = true;
   desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
+  // The mask is only read. A write mask of 0 says so, and lets a rasterizer
+  // test depth and stencil before a fragment shader that discards (the
+  // reflected scene's): llvmpipe otherwise shades every fragment first, the
+  // many outside the mask too.
+  desc.stencilFront.writeMask = 0;
   desc.stencilBack = desc.stencilFront;
   return desc;
 }
