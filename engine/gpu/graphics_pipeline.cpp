@@ -121,10 +121,11 @@ VkPipeline createGraphicsPipeline(VkDevice device, VkPipelineLayout layout,
   blend.attachmentCount = uint32_t(attachments.size());
   blend.pAttachments = attachments.data();
 
-  const VkDynamicState dynamicStates[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  std::vector<VkDynamicState> dynamicStates = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  if (desc.dynamicStencilReference) dynamicStates.push_back(VK_DYNAMIC_STATE_STENCIL_REFERENCE);
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = uint32_t(std::size(dynamicStates));
-  dynamic.pDynamicStates = dynamicStates;
+  dynamic.dynamicStateCount = uint32_t(dynamicStates.size());
+  dynamic.pDynamicStates = dynamicStates.data();
 
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.colorAttachmentCount = uint32_t(desc.colorFormats.size());

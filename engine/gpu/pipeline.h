@@ -2,7 +2,8 @@
 // Pipeline layouts, compute pipelines and graphics pipelines for dynamic
 // rendering (no render-pass objects). Viewport and scissor are always dynamic
 // state: set them with vkCmdSetViewport / vkCmdSetScissor (or setViewport
-// below) before drawing. Everything else is baked from the description.
+// below) before drawing. Everything else is baked from the description, but
+// the stencil reference where it asks for vkCmdSetStencilReference.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -52,8 +53,11 @@ struct GraphicsPipelineDesc {
   float depthBiasClamp = 0.0f;
 
   bool stencilTest = false;
-  VkStencilOpState stencilFront{};  // reference, masks and ops are static
+  VkStencilOpState stencilFront{};  // masks and ops are static
   VkStencilOpState stencilBack{};
+  // The reference too, unless this is set: then each draw uses the last
+  // vkCmdSetStencilReference recorded after the pipeline was bound.
+  bool dynamicStencilReference = false;
 
   std::vector<VkFormat> colorFormats;  // one per colour attachment
   VkFormat depthFormat = VK_FORMAT_UNDEFINED;

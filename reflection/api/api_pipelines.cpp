@@ -183,6 +183,9 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     gpu::GraphicsPipelineDesc desc = reflectedSceneState(cache, depthStencilFormat);
     desc.vertexShader = vertex.module;
     desc.fragmentShader = fragment.module;
+    // A split reflector's patches share one pass, each in its own stencil
+    // value (patch_pass.h).
+    desc.dynamicStencilReference = true;
     p.reflected = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
   }
   {
@@ -199,18 +202,19 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     // the two pipelines run the same vertex code (gl_Position precise), yet
     // nothing makes two pipelines round it alike to the last bit, and a
     // farther face lies more than 2 units behind except within a fraction of
-    // a pixel of a fold. The composite's stencil pass op raises the mask's 1,
-    // so that a second fragment passing the depth test there (or two faces
-    // meeting on a pixel centre) fails the stencil test instead of adding
-    // again. Neither draw culls, so the winding of mirrored transforms does
-    // not matter.
+    // a pixel of a fold. Both draw where the mask's stencil is not 0 (a
+    // split reflector's mask holds its patch there, patch_pass.h), and the
+    // composite's stencil pass op zeroes it, so that a second fragment passing
+    // the depth test there (or two faces meeting on a pixel centre) fails the
+    // stencil test instead of adding again. Neither draw culls, so the winding
+    // of mirrored transforms does not matter.
     gpu::GraphicsPipelineDesc desc = moduleTarget;
     desc.colorFormats = {colorFormat};
     desc.vertexShader = reflector.module;
     desc.cullMode = VK_CULL_MODE_NONE;
     desc.depthCompare = VK_COMPARE_OP_LESS;
     desc.stencilTest = true;
-    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_KEEP, 1);
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_NOT_EQUAL, VK_STENCIL_OP_KEEP, 0);
     desc.stencilBack = desc.stencilFront;
     desc.colorWrite = false;
     p.compositeDepth = gpu::createGraphicsPipeline(device, p.drawLayout, desc, cb);
@@ -221,8 +225,7 @@ Pipelines createPipelines(VkDevice device, VkPipelineCache cache, VkFormat color
     desc.depthWrite = false;
     desc.depthBias = true;
     desc.depthBiasConstant = -2.0f;
-    desc.stencilFront =
-        gpu::stencilState(VK_COMPARE_OP_EQUAL, VK_STENCIL_OP_INCREMENT_AND_CLAMP, 1);
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_NOT_EQUAL, VK_STENCIL_OP_ZERO, 0);
     desc.stencilBack = desc.stencilFront;
     desc.colorWrite = true;
     desc.blend = gpu::BlendMode::Additive;

@@ -22,9 +22,10 @@ inline constexpr uint32_t kCubeBuildPushBytes = 7 * sizeof(uint32_t);
 
 // The reflected scene's fixed state, shaders left out (its own pass and the
 // edge pass's extra triangles draw with it): the module's reflection target,
-// depth from |PV| tested LESS, only where the stencil is 1 (never written),
-// and no culling (reflection reverses orientation, and open meshes are
-// two-sided).
+// depth from |PV| tested LESS, only where the stencil is 1 (never written;
+// the reflected scene's own pipelines take the reference per draw, a patch's
+// value in a shared pass, patch_pass.h), and no culling (reflection reverses
+// orientation, and open meshes are two-sided).
 gpu::GraphicsPipelineDesc reflectedSceneState(VkPipelineCache cache, VkFormat depthStencilFormat);
 
 // Every object with `callbacks` (the host's, or null), kept for destroyPipelines.

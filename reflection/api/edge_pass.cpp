@@ -105,6 +105,7 @@ VkPipeline drawPipeline(SpecularContext_T& c) {
   gpu::GraphicsPipelineDesc desc = reflectedSceneState(c.desc.pipelineCache, c.depthStencilFormat);
   desc.vertexShader = vertex;
   desc.fragmentShader = fragment;
+  desc.dynamicStencilReference = true;  // as the reflected scene's
   e.draw = gpu::createGraphicsPipeline(c.gpu.device, e.drawLayout, desc, cb);
   return e.draw;
 }
@@ -314,11 +315,13 @@ void recordEdgePass(VkCommandBuffer cmd, const SpecularContext_T& c, const Frame
 }
 
 void recordEdgeDraws(VkCommandBuffer cmd, const SpecularContext_T& c, const FramePlan& plan,
-                     uint32_t reflector, const EdgeSets& sets, const gpu_shared::HostDrawPush& push) {
+                     uint32_t reflector, const EdgeSets& sets, const gpu_shared::HostDrawPush& push,
+                     uint32_t stencilReference) {
   const PlannedReflector& x = plan.reflectors[reflector];
   const EdgePipelines& e = c.edgePipelines;
   const FrameSlot& slot = c.slots[plan.slotIndex];
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, e.draw);
+  vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, stencilReference);
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, e.drawLayout, 3, 1, &sets.draw, 0,
                           nullptr);
   for (uint32_t i = 0; i < plan.frame->instanceCount; ++i) {

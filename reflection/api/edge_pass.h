@@ -54,8 +54,9 @@ void recordEdgePass(VkCommandBuffer cmd, const SpecularContext_T& context, const
 
 // The extra triangles, inside the reflected-scene rendering after the
 // compacted ones, with the reflected scene's push constant and sets 0-2 as
-// the compacted draws bind them.
+// the compacted draws bind them, where the stencil holds `stencilReference`.
 void recordEdgeDraws(VkCommandBuffer cmd, const SpecularContext_T& context, const FramePlan& plan,
-                     uint32_t reflector, const EdgeSets& sets, const gpu_shared::HostDrawPush& push);
+                     uint32_t reflector, const EdgeSets& sets, const gpu_shared::HostDrawPush& push,
+                     uint32_t stencilReference);
 
 }  // namespace spec::reflection::api

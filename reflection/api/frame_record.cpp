@@ -68,6 +68,8 @@ class Recorder {
       for (const PlannedReflector& x : plan_.reflectors) {
         // A second image is drawn in its first's passes (second_images.h).
         if (!x.onScreen || x.secondImage()) continue;
+        // With an id mask, later patches are drawn in their patch 0's passes (patch_pass.h).
+        if (x.patch > 1 && patchesShareTheirPasses()) continue;
         if (recordDistantCapture(cmd_, c_, plan_, uint32_t(&x - plan_.reflectors.data())))
           recorded("distant capture");
         // A reflector's later patches (patch_pass.h) reuse its back faces.
@@ -87,6 +89,8 @@ class Recorder {
   }
 
  private:
+  bool patchesShareTheirPasses() const { return c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE; }
+
   void recorded(const char* pass) {
     if (f_.passRecorded) f_.passRecorded(f_.passRecordedUserData, pass, cmd_);
   }
@@ -353,26 +357,38 @@ class Recorder {
         slot_.depthStencil.view, kDepthAttachment, VK_ATTACHMENT_LOAD_OP_CLEAR, depthClear());
     gpu::beginRendering(cmd_, f_.extent, x.screenRect, {&color, 1}, &depth, &depth);
 
-    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     bindDrawSets(x, x.meshSet, x.textureSet);
+    const uint32_t r = uint32_t(&x - plan_.reflectors.data());
+    if (x.patch && patchesShareTheirPasses()) {
+      // Each patch where the stencil holds its value, within its rectangle
+      // (a mesh: nothing of it is drawn by the distant environment map).
+      recordPatchMaskFromIds(cmd_, c_, plan_, r);
+      for (uint32_t patch : patchEntries(plan_, r)) {
+        vkCmdSetScissor(cmd_, 0, 1, &plan_.reflectors[patch].screenRect);
+        reflectedTriangles(patch, plan_.reflectors[patch].patch);
+      }
+      vkCmdEndRendering(cmd_);
+      return;
+    }
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.mask);
     const bool fromIds = c_.desc.maskSource == SPECULAR_MASK_SOURCE_ID_IMAGE;
     // A patch (patch_pass.h): its own triangles only.
-    if (x.patch && fromIds) recordPatchMaskFromIds(cmd_, c_, x);
-    else if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
+    if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
     else vkCmdDraw(cmd_, fromIds ? 3 : reflectorIndexCount(x), 1, 0, 0);
 
-    const uint32_t r = uint32_t(&x - plan_.reflectors.data());
-    reflectedTriangles(r);
+    reflectedTriangles(r, 1);
     // Its second images into the same depth: the nearest along each ray wins.
-    for (uint32_t second : secondImagesOf(plan_, r)) reflectedTriangles(second);
+    for (uint32_t second : secondImagesOf(plan_, r)) reflectedTriangles(second, 1);
     recordDistantEnvironment(cmd_, c_, plan_, r);  // under the exact reflections
     vkCmdEndRendering(cmd_);
   }
 
-  // Entry r's reflected triangles: the compacted ones, then the edge pass's.
-  void reflectedTriangles(uint32_t r) {
+  // Entry r's reflected triangles, where the stencil holds `stencilReference`:
+  // the compacted ones, then the edge pass's.
+  void reflectedTriangles(uint32_t r, uint32_t stencilReference) {
     const PlannedReflector& x = plan_.reflectors[r];
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, p_.reflected);
+    vkCmdSetStencilReference(cmd_, VK_STENCIL_FACE_FRONT_AND_BACK, stencilReference);
     vkCmdBindIndexBuffer(cmd_, slot_.reflectors[r].compacted.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (uint32_t i = 0; i < f_.instanceCount; ++i) {
       if (i == x.host->instance || !x.solves[i]) continue;
@@ -381,7 +397,7 @@ class Recorder {
                                i * sizeof(VkDrawIndexedIndirectCommand), 1,
                                sizeof(VkDrawIndexedIndirectCommand));
     }
-    if (!edges_.empty()) recordEdgeDraws(cmd_, c_, plan_, r, edges_[r], drawPush(x));
+    if (!edges_.empty()) recordEdgeDraws(cmd_, c_, plan_, r, edges_[r], drawPush(x), stencilReference);
   }
 
   // mirrorReflectance * reflected radiance added onto the host's colour target.
@@ -415,11 +431,12 @@ class Recorder {
     // The frontmost depth first, then the reflection added only there, once a
     // pixel (see createPipelines): a farther face drawn before a nearer one
     // must not add the reflection a second time.
-    // A patch: its own triangles (its mask is where they are frontmost).
+    // A patch: its own triangles (its mask is where they are frontmost), or
+    // all of them where the patches share their passes.
     bindDrawSets(x, x.meshSet, x.textureSet);
     for (VkPipeline pipeline : {p_.compositeDepth, p_.composite}) {
       vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      if (x.patch) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
+      if (x.patch && !patchesShareTheirPasses()) vkCmdDraw(cmd_, x.maskIndexCount, 1, x.maskFirstIndex, 0);
       else vkCmdDraw(cmd_, reflectorIndexCount(x), 1, 0, 0);
     }
     vkCmdEndRendering(cmd_);

@@ -22,16 +22,16 @@ struct PatchPipelines {
   VkDescriptorSetLayout set = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  // The mask from ids: the other patches' depth, then the patch's stencil.
-  VkPipeline occluders = VK_NULL_HANDLE;
-  VkPipeline maskIds = VK_NULL_HANDLE;
+  // The mask from ids: each patch's triangles, depth tested, writing its
+  // stencil value (the dynamic reference) where the id is the reflector's.
+  VkPipeline owners = VK_NULL_HANDLE;
   std::vector<VkDescriptorPool> slotPools;  // per frame slot, reset by its next frame
   std::vector<uint32_t> slotPoolSets;       // sets each pool holds
 
   ~PatchPipelines() {
     for (VkDescriptorPool pool : slotPools)
       if (pool) vkDestroyDescriptorPool(device, pool, callbacks);
-    for (VkPipeline p : {pipeline, occluders, maskIds})
+    for (VkPipeline p : {pipeline, owners})
       if (p) vkDestroyPipeline(device, p, callbacks);
     if (layout) vkDestroyPipelineLayout(device, layout, callbacks);
     if (set) vkDestroyDescriptorSetLayout(device, set, callbacks);
@@ -76,14 +76,12 @@ PatchPipelines& pipelines(SpecularContext_T& c) {
     gpu::ScopeExit releaseIds([&] { vkDestroyShaderModule(p->device, ids, p->callbacks); });
     gpu::GraphicsPipelineDesc desc = reflectedSceneState(c.desc.pipelineCache, c.depthStencilFormat);
     desc.vertexShader = vertex;
-    desc.colorWrite = false;
-    desc.stencilTest = false;
-    p->occluders = gpu::createGraphicsPipeline(p->device, c.pipelines.drawLayout, desc, p->callbacks);
     desc.fragmentShader = ids;
-    desc.stencilTest = true;
-    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_ALWAYS, VK_STENCIL_OP_REPLACE, 1);
+    desc.colorWrite = false;
+    desc.stencilFront = gpu::stencilState(VK_COMPARE_OP_ALWAYS, VK_STENCIL_OP_REPLACE, 0);
     desc.stencilBack = desc.stencilFront;
-    p->maskIds = gpu::createGraphicsPipeline(p->device, c.pipelines.drawLayout, desc, p->callbacks);
+    desc.dynamicStencilReference = true;
+    p->owners = gpu::createGraphicsPipeline(p->device, c.pipelines.drawLayout, desc, p->callbacks);
   }
   p->slotPools.assign(c.desc.framesInFlight, VK_NULL_HANDLE);
   p->slotPoolSets.assign(c.desc.framesInFlight, 0);
@@ -271,15 +269,27 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   barrier();
 }
 
-void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& c, const PlannedReflector& x) {
+std::vector<uint32_t> patchEntries(const FramePlan& plan, uint32_t first) {
+  std::vector<uint32_t> entries;
+  for (uint32_t r = first; r < plan.reflectors.size(); ++r) {
+    const PlannedReflector& x = plan.reflectors[r];
+    if (x.patch && x.host == plan.reflectors[first].host) entries.push_back(r);
+  }
+  return entries;
+}
+
+void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& c, const FramePlan& plan, uint32_t first) {
   const PatchPipelines& p = pipelines(c);
-  const uint32_t end = x.maskFirstIndex + x.maskIndexCount;
-  const uint32_t total = x.host->mesh->desc.indexCount;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.occluders);
-  if (x.maskFirstIndex > 0) vkCmdDraw(cmd, x.maskFirstIndex, 1, 0, 0);
-  if (end < total) vkCmdDraw(cmd, total - end, 1, end, 0);
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.maskIds);
-  vkCmdDraw(cmd, x.maskIndexCount, 1, x.maskFirstIndex, 0);
+  const PlannedReflector& x = plan.reflectors[first];
+  const ReflectorPatches& patches = *x.shape->patches;
+  // Stencil 0 (no planned patch) on the pixels of a patch that is not planned.
+  std::vector<uint32_t> reference(patches.count, 0);
+  for (uint32_t r : patchEntries(plan, first)) reference[plan.reflectors[r].patch - 1] = plan.reflectors[r].patch;
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.owners);
+  for (uint32_t k = 0; k < patches.count; ++k) {
+    vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, reference[k]);
+    vkCmdDraw(cmd, 3 * patches.triangleCount[k], 1, 3 * patches.firstTriangle[k], 0);
+  }
   // The reflected scene tests its own depth: cleared, the stencil kept.
   VkClearAttachment clear{};
   clear.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;

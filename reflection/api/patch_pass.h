@@ -12,8 +12,9 @@
 // vertex also reflects on patch 0). Each is solved from there, and a pass
 // turns an answer outside its patch (by the patch cube, one texel of slack),
 // or one that ran out of iterations (at a crease), into no reflection. The
-// mask of a patch draws only its triangles (with an id mask, where no other
-// patch is in front). Internal to reflection/api.
+// mask of a patch draws only its triangles (with an id mask, where it is the
+// frontmost patch, and then the patches share one reflected-scene pass and
+// one composite). Internal to reflection/api.
 #include <cstdint>
 #include <functional>
 #include <utility>
@@ -53,12 +54,21 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& context, const Fr
                        const std::vector<VkDescriptorSet>& sets, const SolvedRuns& runs,
                        const SolveWhere& solveWhere);
 
-// Inside the reflected-scene rendering, with the draw sets and push constant
-// bound, in place of the full-screen mask from ids: the reflector's other
-// patches' depth, the patch's triangles where the id is the reflector's
-// (stencil 1 where the patch is the frontmost surface), then the depth
-// cleared over the render area (the reflector's screen rectangle) for the
-// reflected scene.
-void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& context, const PlannedReflector& x);
+// The entries of plan.reflectors that are patches of entry `first`'s
+// reflector (`first`, its patch 0, then its later patches).
+std::vector<uint32_t> patchEntries(const FramePlan& plan, uint32_t first);
+
+// With an id mask, a split reflector's patches share its patch 0's passes:
+// each pixel of the mask belongs to the one patch that is the reflector's
+// frontmost surface there, so the stencil can hold which (1 + the patch, 0
+// where the frontmost patch is not planned), each patch's reflected scene
+// is drawn where the stencil holds its value, and one composite of the whole
+// mesh adds them all. Inside the reflected-scene rendering of patch 0 (entry
+// `first`), with the draw sets and push constant bound, in place of the
+// full-screen mask from ids: every patch's triangles, depth tested, writing
+// its value where the id is the reflector's, then the depth cleared over the
+// render area (the reflector's screen rectangle) for the reflected scene.
+void recordPatchMaskFromIds(VkCommandBuffer cmd, SpecularContext_T& context, const FramePlan& plan,
+                            uint32_t first);
 
 }  // namespace spec::reflection::api
