@@ -361,8 +361,10 @@ class Recorder {
     bindDrawSets(x, x.meshSet, x.textureSet);
     const uint32_t r = uint32_t(&x - plan_.reflectors.data());
     if (x.patch && patchesShareTheirPasses()) {
-      // Each patch where the stencil holds its value, within its rectangle
-      // (a mesh: nothing of it is drawn by the distant environment map).
+      // Each patch where the stencil holds its value, within its rectangle.
+      // Nothing else is drawn here: a mesh has no distant environment map
+      // (that is a sphere's), and a split reflector no second image (those
+      // are an inside mirror's, which is not split).
       recordPatchMaskFromIds(cmd_, c_, plan_, r);
       for (uint32_t patch : patchEntries(plan_, r)) {
         vkCmdSetScissor(cmd_, 0, 1, &plan_.reflectors[patch].screenRect);

@@ -46,9 +46,11 @@ constexpr uint32_t kLocalSize = 64;  // host_patches.comp
 // The later patches' warm solves' iterations. From a start within 25 degrees of the
 // mirror normal (host_patches.comp) Newton's steps converge in a few, or wander
 // off the patch, where the filter drops the answer anyway: on the built-in
-// teapot, 6, 8, 12 and the solver's 24 gave the same picture (mean FLIP
-// 0.0512 against the reference), and 8 cut the solve stage of every
-// reflection from 187 to 170 ms on lavapipe.
+// teapot at 512x512, 8 and the solver's 24 give the same picture to within
+// the runs' own spread (mean FLIP over the teapot's body against the Embree
+// reference 0.0441 to 0.0443 with 8, 0.0443 with 24), and 8 cuts the solve
+// stage of every reflection from a median of 171 to 150 ms on lavapipe (4
+// alternating runs of `specular_passes_timing 512 5` each).
 constexpr uint32_t kPatchSolveIterations = 8;
 // Each invocation of a workgroup reads one of the patch's candidates (host_patches.comp).
 static_assert(kLocalSize == kPatchCandidates);
@@ -267,7 +269,7 @@ void recordPatchSolves(VkCommandBuffer cmd, SpecularContext_T& c, const FramePla
   barrier();
   // The start passes' directions are warm starts. Patch 0 keeps the solver's
   // iterations: capped too, its solves from candidates dropped vertices that
-  // converge late, and holes opened (mean FLIP 0.0480 to 0.0512).
+  // converge late, and holes opened (mean FLIP 0.0443 to 0.0468).
   solveWhere([](const PlannedReflector& x) { return x.patch == 1; }, SPEC_SOLVER_WARM_USE, 0);
   solveWhere([](const PlannedReflector& x) { return x.patch >= 2; }, SPEC_SOLVER_WARM_USE, kPatchSolveIterations);
   barrier();
