@@ -32,8 +32,8 @@ constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 constexpr VkDescriptorType kSampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 constexpr VkDescriptorType kStorageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
 constexpr uint32_t kLocalSize = SPEC_HOST_LOCAL_SIZE;
-// Steps of the bisection for the end of a reflection on an edge: 2^-10 of
-// the edge, under a pixel for edges of up to a thousand pixels.
+// Steps of the bisection for the end of a reflection on an edge: 2^-6 of
+// the edge, under a pixel where its reflection is under 64 pixels long.
 constexpr uint32_t kBisections = 6;
 // A reflected edge shorter than this many refinePixels is not tested: an arc
 // whose chord is c px misses it by about c * angle / 8, so at 16 times the
