@@ -35,6 +35,16 @@ constexpr uint32_t kLocalSize = SPEC_HOST_LOCAL_SIZE;
 // Steps of the bisection for the end of a reflection on an edge: 2^-6 of
 // the edge, under a pixel where its reflection is under 64 pixels long.
 constexpr uint32_t kBisections = 6;
+// A later patch's (2^-4 of the edge): its cut where the solves ran out of
+// iterations is carried on anyway (kPatchCutReach), and the patch's mask
+// trims the rest. On the built-in scene at 512x512 (lavapipe, 2026-12-25),
+// every reflection, mean FLIP over the teapot's body (tests/passes/
+// flip_mean.py): 0.0441 to 0.0443 at 6, 0.0443 at 4, 0.0456 at 3; at 4 the
+// every-reflection frame took 2.33 to 2.47 times one reflection's against
+// 2.58 to 2.69 at 6 (three alternating runs of `specular_passes_timing 512
+// 5`), and ApiCreaseTest counted 406 holes against 429 (387 against 407 at
+// the built-in view).
+constexpr uint32_t kPatchBisections = 4;
 // A reflected edge shorter than this many refinePixels is not tested: an arc
 // whose chord is c px misses it by about c * angle / 8, so at 16 times the
 // allowed miss the arc would have to turn by half a radian. On the built-in
@@ -51,7 +61,9 @@ constexpr float kMinChordInRefinePixels = 16.0f;
 // 6, 0.0512 at 8, 0.0518 at 12, one render 0.0530 at 16 (the top of the
 // body, where the lid, its ring and neck meet it, fills in: 0.141 -> 0.097
 // mean over its rows at 8, while farther the rows below it and the base get
-// worse).
+// worse). Those were at 6 bisections; at kPatchBisections' 4 (intervals 4
+// times as long) 8 still gave the best (mean FLIP 0.0443 against 0.0461 at 2,
+// the same 1/8 of the edge as 8 at 6 bisections).
 constexpr float kPatchCutReach = 8.0f;
 
 // A compute pipeline of the pass made from `code` on first use, into `pipeline`.
@@ -204,7 +216,7 @@ std::vector<EdgeSets> bindEdges(SpecularContext_T& c, const FramePlan& plan) {
     params.extent = glm::vec2(float(f.extent.width), float(f.extent.height));
     params.refinePixels = c.edges.refinePixels;
     params.refineLevels = c.edges.mode == SPECULAR_EDGES_CLIP_AND_REFINE ? c.edges.refineLevels : 0;
-    params.bisections = kBisections;
+    params.bisections = laterPatch(x) ? kPatchBisections : kBisections;
     params.minChordPixels = kMinChordInRefinePixels * c.edges.refinePixels;
     params.cullTriangles = x.cullTriangles ? 1u : 0u;
     params.screenRect = rectCorners(x.screenRect);

@@ -108,8 +108,9 @@ TEST_F(ApiCreaseTest, EveryReflectionLeavesFewHolesBesideTheCreases) {
   // reflection per vertex: 625, 0.0273, 0.0467). 427 to 430, 0.0183 and
   // 0.0460 with a later patch's cut carried on past its last probe that
   // reflects where its solves ran out of iterations (the base a little
-  // worse).
-  EXPECT_LT(e[1].holes, 445u);
+  // worse); 406 to 408, 0.0181 and 0.0459 with a later patch's cuts bisected
+  // 4 times instead of 6 (the carried cut reaching 4 times as far).
+  EXPECT_LT(e[1].holes, 425u);
   EXPECT_LT(e[1].mean, 0.0190);
   EXPECT_LT(e[1].base, 0.0476);
 }
@@ -121,9 +122,10 @@ TEST_F(ApiCreaseTest, EveryReflectionFillsTheTopOfTheBodyAtTheBuiltInView) {
   const scene::Camera& camera = builtin.cameras.front();
   const reference::ReferenceResult expected = referenceOf(builtin, camera, kBuiltinSize);
   const BodyError e = renderedBodyError(ctx(), commandPool(), builtin, camera, kBuiltinSize, true, expected);
-  // Measured on lavapipe: 409 holes, mean 0.0183 (458 and 0.0193 with a
-  // later patch's cuts not carried on).
-  EXPECT_LT(e.holes, 424u);
+  // Measured on lavapipe: 387 holes, mean 0.0181 (407 and 0.0183 with a
+  // later patch's cuts bisected 6 times, 458 and 0.0193 with them not
+  // carried on).
+  EXPECT_LT(e.holes, 402u);
   EXPECT_LT(e.mean, 0.0190);
 }
 
