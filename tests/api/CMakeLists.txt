@@ -11,6 +11,7 @@ specular_add_test(specular_api_tests
     api_own_shadows_test.cpp
     api_patch_culling_test.cpp
     patch_start_test.cpp
+    patch_split_support.cpp
     composite_test.cpp
     api_pass_recorded_test.cpp
     api_requirements_test.cpp

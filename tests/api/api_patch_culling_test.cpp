@@ -18,6 +18,7 @@
 #include "reflection/api/patch_reach.h"
 #include "reflection/api/reflector_patches.h"
 #include "samples/host/reflection_frame.h"
+#include "tests/api/patch_split_support.h"
 #include "tests/support/gpu_test.h"
 
 namespace spec::api_test {
@@ -93,13 +94,10 @@ struct SplitTeapot {
 SplitTeapot splitTeapot() {
   SplitTeapot t{scene::makeTeapot(12).body, {}, {}};
   const glm::vec3 origin = scene::teapotBodyCenter();
-  float size = 0.0f;
-  for (const scene::Vertex& v : t.body.vertices) {
-    t.positions.insert(t.positions.end(), {v.position.x, v.position.y, v.position.z});
-    size = std::max(size, glm::length(v.position - origin));
-  }
+  MeshSplit s = splitMesh(t.body, origin);
+  t.positions = std::move(s.positions);
+  t.split = std::move(s.split);
   const uint32_t n = uint32_t(t.body.vertices.size()), count = uint32_t(t.body.indices.size());
-  t.split = reflection::api::splitIntoPatches(t.positions.data(), n, t.body.indices.data(), count, size);
   t.split.pieces =
       reflection::api::patchPieces(t.positions.data(), n, t.body.indices.data(), count, t.split, origin, 256);
   return t;

@@ -17,22 +17,14 @@
 #include "reflection/api/reflector_patches.h"
 #include "samples/host/world_vertices.h"
 #include "tests/api/api_test_host.h"
+#include "tests/api/patch_split_support.h"
 #include "tests/passes/passes_scenes.h"
 #include "tests/support/gpu_test.h"
 
 namespace spec::api_test {
 namespace {
 
-reflection::api::PatchSplit split(const scene::Mesh& mesh) {
-  std::vector<float> positions;
-  float size = 0.0f;
-  for (const scene::Vertex& v : mesh.vertices) {
-    positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
-    size = std::max(size, glm::length(v.position));
-  }
-  return reflection::api::splitIntoPatches(positions.data(), uint32_t(mesh.vertices.size()),
-                                           mesh.indices.data(), uint32_t(mesh.indices.size()), size);
-}
+reflection::api::PatchSplit split(const scene::Mesh& mesh) { return splitMesh(mesh, glm::vec3(0.0f)).split; }
 
 // The lowest and highest y of patch k's vertices, and its largest distance from the axis.
 struct PatchExtent {

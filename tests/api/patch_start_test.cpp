@@ -16,6 +16,7 @@
 #include "engine/scene/builtin_scene.h"
 #include "reflection/api/reflector_patches.h"
 #include "shared/patch_start.h"
+#include "tests/api/patch_split_support.h"
 
 namespace spec::api_test {
 namespace {
@@ -96,16 +97,8 @@ BuiltinTeapot builtinTeapot() {
   EXPECT_NE(body, s.instances.end());
   if (body == s.instances.end()) return t;
   t.worldToBody = glm::inverse(body->transform);
-  const scene::Mesh& mesh = s.meshes[body->mesh];
   const glm::vec3 origin(t.worldToBody * glm::vec4(body->reflector->center.value(), 1.0f));
-  std::vector<float> positions;
-  float size = 0.0f;
-  for (const scene::Vertex& v : mesh.vertices) {
-    positions.insert(positions.end(), {v.position.x, v.position.y, v.position.z});
-    size = std::max(size, glm::length(v.position - origin));
-  }
-  t.split = reflection::api::splitIntoPatches(positions.data(), uint32_t(mesh.vertices.size()), mesh.indices.data(),
-                                              uint32_t(mesh.indices.size()), size);
+  t.split = splitMesh(s.meshes[body->mesh], origin).split;
   for (const scene::Instance& instance : s.instances) {
     if (&instance == &*body) continue;
     std::vector<glm::vec3> vertices;
